@@ -1,0 +1,42 @@
+#pragma once
+/// @file atmosphere.hpp
+/// @brief ISA atmosphere as used by OpenAP (data README "OpenAP model, as formulas").
+#include <cmath>
+
+#include "constants.hpp"
+#include "hd.hpp"
+
+namespace tma {
+
+/// ISA temperature (K) at geopotential height h (m); tropopause at 11 km.
+TMA_HD inline real isa_temperature(real h_m) {
+  const real t = kT0 - 0.0065f * h_m;
+  return t > 216.65f ? t : 216.65f;
+}
+
+/// ISA density (kg/m^3).
+TMA_HD inline real isa_density(real h_m) {
+  const real t = isa_temperature(h_m);
+  const real above_tropopause = h_m > 11000.0f ? h_m - 11000.0f : 0.0f;
+  return kRho0 * std::pow(t / kT0, 4.256848f) * std::exp(-above_tropopause / 6341.552f);
+}
+
+/// ISA static pressure (Pa), p = rho R T.
+TMA_HD inline real isa_pressure(real h_m) {
+  return isa_density(h_m) * kRGas * isa_temperature(h_m);
+}
+
+/// Speed of sound (m/s).
+TMA_HD inline real speed_of_sound(real h_m) {
+  return std::sqrt(kGammaAir * kRGas * isa_temperature(h_m));
+}
+
+/// Calibrated airspeed from true airspeed (compressible flow, as OpenAP's aero.tas2cas).
+TMA_HD inline real tas_to_cas(real tas_mps, real h_m) {
+  const real p = isa_pressure(h_m);
+  const real rho = isa_density(h_m);
+  const real qdyn = p * (std::pow(1.0f + rho * tas_mps * tas_mps / (7.0f * p), 3.5f) - 1.0f);
+  return std::sqrt(7.0f * kP0 / kRho0 * (std::pow(qdyn / kP0 + 1.0f, 1.0f / 3.5f) - 1.0f));
+}
+
+} // namespace tma

@@ -1,0 +1,16 @@
+#pragma once
+/// @file arrival_heading.hpp
+/// @brief J^A_1 per step: heading against the flow field (report term D with SPEC E4, E8).
+#include <cmath>
+
+#include "../angles.hpp"
+#include "../flow_field.hpp"
+#include "../hd.hpp"
+
+namespace tma {
+
+TMA_HD inline real arrival_heading_score(const RunwayFrame& f, real x_m, real y_m, real chi_rad) {
+  return 1.0f - std::fabs(wrap_pi(chi_rad - flow_heading(f, x_m, y_m))) / kPi;
+}
+
+} // namespace tma

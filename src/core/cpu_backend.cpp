@@ -1,0 +1,167 @@
+#include "cpu_backend.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "rollout.hpp"
+#include "smc_kernels.hpp"
+
+namespace tma {
+
+namespace {
+constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+/// Floor of J_T before the log: a feasible plan never scores exactly zero weight.
+constexpr double kMinScore = 1e-30;
+}  // namespace
+
+CpuBackend::CpuBackend(int threads) : pool_(threads) {}
+
+BackendStatus CpuBackend::load(const SmcProblem& problem, const SmcSettings& settings,
+                               std::uint32_t update, const std::vector<Control>& warm_controls,
+                               const std::vector<unsigned char>& warm_mask) {
+  if (problem.n_aircraft() < 1 || problem.n_aircraft() > kMaxAircraft) {
+    return BackendStatus::failure("aircraft count out of range [1, 64]");
+  }
+  if (problem.model.horizon < 1 || problem.model.horizon > kMaxHorizon) {
+    return BackendStatus::failure("horizon out of range [1, 32]");
+  }
+  problem_ = problem;
+  view_ = problem_.view();
+  settings_ = settings;
+  update_ = update;
+  n_ = problem_.n_aircraft();
+  h_ = problem_.model.horizon;
+  const int particles = settings_.particles;
+  controls_.assign(static_cast<std::size_t>(particles) * stride(), Control{});
+  scratch_.assign(controls_.size(), Control{});
+  log_w_.assign(static_cast<std::size_t>(particles) * static_cast<std::size_t>(n_), 0.0);
+  const bool warm = settings_.warm_start && warm_controls.size() == stride();
+  const int warm_particles =
+      warm ? std::max(1, static_cast<int>(settings_.warm_start_fraction * particles)) : 0;
+  const EnvelopeLimits env = problem_.model.envelope;
+  pool_.parallel_for(particles, [&](int begin, int end) {
+    for (int l = begin; l < end; ++l) {
+      RngStream rng(settings_.seed, RngPurpose::InitialControls, update_, 0,
+                    static_cast<std::uint32_t>(l), 0);
+      Control* c = &controls_[static_cast<std::size_t>(l) * stride()];
+      for (int i = 0; i < n_; ++i) {
+        for (int k = 0; k < h_; ++k) {
+          const std::size_t idx = static_cast<std::size_t>(i * h_ + k);
+          const Control uniform = uniform_control(env, rng);  // drawn always: same stream use
+          if (l < warm_particles && warm_mask[static_cast<std::size_t>(i)] != 0) {
+            c[idx] = l == 0 ? warm_controls[idx]
+                            : perturb_control(env, settings_.perturbation, warm_controls[idx], rng);
+          } else {
+            c[idx] = uniform;
+          }
+        }
+      }
+    }
+  });
+  last_iteration_ = 0;
+  return BackendStatus::success();
+}
+
+BackendStatus CpuBackend::evaluate(int iteration, int samples) {
+  const int particles = settings_.particles;
+  pool_.parallel_for(particles, [&](int begin, int end) {
+    RolloutAircraft out[kMaxAircraft];
+    for (int l = begin; l < end; ++l) {
+      double* lw = &log_w_[static_cast<std::size_t>(l) * static_cast<std::size_t>(n_)];
+      std::fill(lw, lw + n_, 0.0);
+      const Control* c = &controls_[static_cast<std::size_t>(l) * stride()];
+      for (int s = 0; s < samples; ++s) {
+        RngStream rng(settings_.seed, RngPurpose::Disturbance, update_,
+                      static_cast<std::uint32_t>(iteration), static_cast<std::uint32_t>(l),
+                      static_cast<std::uint32_t>(s));
+        rollout_sample(view_, c, &rng, out);
+        for (int i = 0; i < n_; ++i) {
+          if (out[i].violations != 0) lw[i] = kNegInf;
+          else if (lw[i] != kNegInf) lw[i] += std::log(std::max<double>(out[i].total, kMinScore));
+        }
+      }
+    }
+  });
+  last_iteration_ = iteration;
+  last_samples_ = samples;
+  return BackendStatus::success();
+}
+
+BackendStatus CpuBackend::best(BestParticle& out) {
+  if (last_iteration_ == 0) return BackendStatus::failure("no iteration evaluated");
+  // Largest product of weights; with no fully feasible particle, fewest failed aircraft
+  // first, then the largest product over the feasible ones. Ties go to the lowest index.
+  int best_l = -1;
+  int best_failed = n_ + 1;
+  double best_sum = kNegInf;
+  for (int l = 0; l < settings_.particles; ++l) {
+    const double* lw = &log_w_[static_cast<std::size_t>(l) * static_cast<std::size_t>(n_)];
+    int failed = 0;
+    double sum = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      if (lw[i] == kNegInf) ++failed;
+      else sum += lw[i];
+    }
+    if (failed < best_failed || (failed == best_failed && sum > best_sum)) {
+      best_l = l;
+      best_failed = failed;
+      best_sum = sum;
+    }
+  }
+  out.particle = best_l;
+  out.iteration = last_iteration_;
+  out.samples = last_samples_;
+  out.failed_aircraft = best_failed;
+  const Control* c = &controls_[static_cast<std::size_t>(best_l) * stride()];
+  out.controls.assign(c, c + stride());
+  const double* lw = &log_w_[static_cast<std::size_t>(best_l) * static_cast<std::size_t>(n_)];
+  out.log_weight.assign(lw, lw + n_);
+  return BackendStatus::success();
+}
+
+BackendStatus CpuBackend::resample_and_perturb(int iteration) {
+  const int particles = settings_.particles;
+  // Ancestors per aircraft (systematic resampling, Kitagawa 1996).
+  std::vector<int> ancestors(static_cast<std::size_t>(particles) * static_cast<std::size_t>(n_));
+  std::vector<double> cdf(static_cast<std::size_t>(particles));
+  for (int i = 0; i < n_; ++i) {
+    double max_lw = kNegInf;
+    for (int l = 0; l < particles; ++l) max_lw = std::max(max_lw, log_w_[static_cast<std::size_t>(l * n_ + i)]);
+    if (max_lw == kNegInf) {  // no particle keeps this aircraft feasible: keep all as they are
+      for (int l = 0; l < particles; ++l) ancestors[static_cast<std::size_t>(l * n_ + i)] = l;
+      continue;
+    }
+    double total = 0.0;
+    for (int l = 0; l < particles; ++l) {
+      const double lw = log_w_[static_cast<std::size_t>(l * n_ + i)];
+      total += lw == kNegInf ? 0.0 : std::exp(lw - max_lw);
+      cdf[static_cast<std::size_t>(l)] = total;
+    }
+    for (double& v : cdf) v /= total;
+    cdf.back() = 1.0;
+    RngStream rng(settings_.seed, RngPurpose::Resampling, update_,
+                  static_cast<std::uint32_t>(iteration), 0, static_cast<std::uint32_t>(i));
+    const double u0 = rng.uniform();
+    for (int l = 0; l < particles; ++l) {
+      ancestors[static_cast<std::size_t>(l * n_ + i)] = systematic_ancestor(cdf.data(), particles, u0, l);
+    }
+  }
+  const EnvelopeLimits env = problem_.model.envelope;
+  pool_.parallel_for(particles, [&](int begin, int end) {
+    for (int l = begin; l < end; ++l) {
+      RngStream rng(settings_.seed, RngPurpose::Perturbation, update_,
+                    static_cast<std::uint32_t>(iteration), static_cast<std::uint32_t>(l), 0);
+      for (int i = 0; i < n_; ++i) {
+        const int a = ancestors[static_cast<std::size_t>(l * n_ + i)];
+        const Control* src = &controls_[static_cast<std::size_t>(a) * stride() + static_cast<std::size_t>(i * h_)];
+        Control* dst = &scratch_[static_cast<std::size_t>(l) * stride() + static_cast<std::size_t>(i * h_)];
+        for (int k = 0; k < h_; ++k) dst[k] = perturb_control(env, settings_.perturbation, src[k], rng);
+      }
+    }
+  });
+  controls_.swap(scratch_);
+  return BackendStatus::success();
+}
+
+} // namespace tma

@@ -1,0 +1,46 @@
+#pragma once
+/// @file cpu_backend.hpp
+/// @brief Multi-threaded CPU RolloutBackend: particles are split over a thread pool; each
+/// particle's numbers come from its own counter-based streams, so any thread count gives the
+/// same bits.
+#include <memory>
+#include <vector>
+
+#include "rollout_backend.hpp"
+#include "thread_pool.hpp"
+
+namespace tma {
+
+class CpuBackend final : public RolloutBackend {
+ public:
+  explicit CpuBackend(int threads = 0);
+  std::string name() const override { return "cpu"; }
+  BackendStatus load(const SmcProblem& problem, const SmcSettings& settings, std::uint32_t update,
+                     const std::vector<Control>& warm_controls,
+                     const std::vector<unsigned char>& warm_mask) override;
+  BackendStatus evaluate(int iteration, int samples) override;
+  BackendStatus best(BestParticle& out) override;
+  BackendStatus resample_and_perturb(int iteration) override;
+
+  /// Per-(particle, aircraft) log-weights of the last evaluation, particle-major (for tests).
+  const std::vector<double>& log_weights() const { return log_w_; }
+  const std::vector<Control>& controls() const { return controls_; }
+
+ private:
+  std::size_t stride() const { return static_cast<std::size_t>(n_) * static_cast<std::size_t>(h_); }
+
+  ThreadPool pool_;
+  SmcProblem problem_;
+  ProblemView view_;
+  SmcSettings settings_;
+  std::uint32_t update_ = 0;
+  int n_ = 0;
+  int h_ = 0;
+  int last_iteration_ = 0;
+  int last_samples_ = 0;
+  std::vector<Control> controls_;  ///< [L][N][H]
+  std::vector<Control> scratch_;   ///< resampling target
+  std::vector<double> log_w_;      ///< [L][N]
+};
+
+} // namespace tma

@@ -1,0 +1,62 @@
+#pragma once
+/// @file dynamics.hpp
+/// @brief One step of the report's point-mass difference equations with wind (report eq.
+/// hor), thrust from throttle (SPEC C6), coordinated-turn lift (SPEC C3) and OpenAP fuel flow.
+#include <cmath>
+
+#include "aircraft_state.hpp"
+#include "drag.hpp"
+#include "fuel_flow.hpp"
+#include "hd.hpp"
+#include "model_settings.hpp"
+#include "performance_params.hpp"
+#include "runway_frame.hpp"
+#include "thrust.hpp"
+
+namespace tma {
+
+/// Aerodynamic configuration of an aircraft: an arrival close to its threshold and slow
+/// enough flies with flaps, and with the gear down when low (SPEC defaults table).
+TMA_HD inline AeroConfig aero_config_for(const ApproachConfigSettings& a, Role role,
+                                         const RunwayFrame& arrival_runway,
+                                         const AircraftState& s) {
+  if (role != Role::Arrival || s.tas_mps >= a.tas_below_mps) return AeroConfig::Clean;
+  const RunwayPoint p = to_runway_frame(arrival_runway, s.x_m, s.y_m);
+  if (p.x_m * p.x_m + p.y_m * p.y_m > a.distance_m * a.distance_m) return AeroConfig::Clean;
+  return s.z_m < a.gear_below_m ? AeroConfig::ApproachGearDown : AeroConfig::Approach;
+}
+
+/// What one step produced besides the new state.
+struct StepResult {
+  AircraftState next;
+  real thrust_n;
+  real fuel_kg;  ///< burned during the step
+};
+
+/// Advances one aircraft by dt under control c and wind w (report eq. hor):
+///   x += dt (v cos chi cos gamma + u),  y += dt (v sin chi cos gamma + w_y),
+///   z += dt v sin gamma,  v += dt ((T - D)/m - g sin gamma),
+///   chi += dt L sin(phi) / (m v) = dt g tan(phi) cos(gamma) / v,  m -= dt FF(T).
+TMA_HD inline StepResult step_dynamics(const PerformanceParams& p, AeroConfig cfg,
+                                       const AircraftState& s, const Control& c, Wind w,
+                                       real dt_s) {
+  const ThrustLimits lim = thrust_limits(p, s.tas_mps, s.z_m);
+  const real thrust = thrust_from_throttle(lim, c.throttle);
+  const real drag = drag_n(p, cfg, s.mass_kg, s.tas_mps, s.z_m, c.climb_rad, c.bank_rad);
+  const real cos_g = std::cos(c.climb_rad);
+  const real sin_g = std::sin(c.climb_rad);
+  const real v = s.tas_mps > 1.0f ? s.tas_mps : 1.0f;
+  const real fuel = dt_s * fuel_flow_kgps(p, thrust);
+  StepResult r;
+  r.next.x_m = s.x_m + dt_s * (s.tas_mps * std::cos(s.chi_rad) * cos_g + w.u_mps);
+  r.next.y_m = s.y_m + dt_s * (s.tas_mps * std::sin(s.chi_rad) * cos_g + w.v_mps);
+  r.next.z_m = s.z_m + dt_s * s.tas_mps * sin_g;
+  r.next.tas_mps = s.tas_mps + dt_s * ((thrust - drag) / s.mass_kg - kG0 * sin_g);
+  r.next.chi_rad = wrap_pi(s.chi_rad + dt_s * kG0 * std::tan(c.bank_rad) * cos_g / v);
+  r.next.mass_kg = s.mass_kg - fuel;
+  r.thrust_n = thrust;
+  r.fuel_kg = fuel;
+  return r;
+}
+
+} // namespace tma

@@ -1,0 +1,48 @@
+#pragma once
+/// @file flight_envelope.hpp
+/// @brief Unary constraints: flight envelope and minimum mass (report section "Constraint
+/// Handling"). Each check returns whether the constraint holds; how the optimiser treats a
+/// violation (zero weight) is its own choice (STYLE 5).
+#include "aircraft_state.hpp"
+#include "hd.hpp"
+#include "model_settings.hpp"
+
+namespace tma {
+
+/// Bits saying which unary constraint failed (0 = none).
+enum UnaryViolation : unsigned {
+  kViolAltitude = 1u << 0,
+  kViolSpeed = 1u << 1,
+  kViolMass = 1u << 2,
+  kViolControl = 1u << 3,
+};
+
+/// Largest TAS allowed at a height (the 250 kt rule below 10,000 ft is a setting).
+TMA_HD inline real tas_max_at(const EnvelopeLimits& e, real z_m) {
+  if (e.low_altitude_speed_limit && z_m < e.low_altitude_ceiling_m) {
+    return e.low_altitude_tas_max_mps < e.tas_max_mps ? e.low_altitude_tas_max_mps : e.tas_max_mps;
+  }
+  return e.tas_max_mps;
+}
+
+/// State constraints z_min <= z <= z_max, v_min <= v <= v_max(z), m >= OEW.
+TMA_HD inline unsigned check_state_envelope(const EnvelopeLimits& e, const AircraftState& s,
+                                            real oew_kg) {
+  unsigned v = 0;
+  if (!(s.z_m >= e.z_min_m && s.z_m <= e.z_max_m)) v |= kViolAltitude;
+  // A small tolerance keeps an aircraft flying exactly at the 250 kt limit legal in float32.
+  if (!(s.tas_mps >= e.tas_min_mps && s.tas_mps <= tas_max_at(e, s.z_m) + 0.05f)) v |= kViolSpeed;
+  if (!(s.mass_kg >= oew_kg)) v |= kViolMass;
+  return v;
+}
+
+/// Control constraints: throttle in [0, 1] (T between idle and maximum, SPEC C6),
+/// |bank| <= bank_max, climb within [climb_min, climb_max].
+TMA_HD inline unsigned check_control_envelope(const EnvelopeLimits& e, const Control& c) {
+  const bool ok = c.throttle >= 0.0f && c.throttle <= 1.0f && c.bank_rad >= -e.bank_max_rad &&
+                  c.bank_rad <= e.bank_max_rad && c.climb_rad >= e.climb_min_rad &&
+                  c.climb_rad <= e.climb_max_rad;
+  return ok ? 0u : kViolControl;
+}
+
+} // namespace tma

@@ -1,0 +1,28 @@
+#pragma once
+/// @file landing_envelope.hpp
+/// @brief Whether an arrival has entered the landing envelope (SPEC E6, report eqs TO_init).
+#include <cmath>
+
+#include "aircraft_state.hpp"
+#include "flow_field.hpp"
+#include "hd.hpp"
+#include "model_settings.hpp"
+#include "runway_frame.hpp"
+
+namespace tma {
+
+/// True when the aircraft satisfies all five landing conditions in the runway frame:
+/// radius, cone (atan2 so the mirror sector behind the runway is excluded), glide angle,
+/// heading towards the runway and speed.
+TMA_HD inline bool in_landing_envelope(const LandingEnvelope& env, const RunwayFrame& f,
+                                       const AircraftState& s) {
+  const RunwayPoint p = to_runway_frame(f, s.x_m, s.y_m);
+  const real d = std::sqrt(p.x_m * p.x_m + p.y_m * p.y_m);
+  if (d > env.radius_m) return false;
+  if (std::fabs(std::atan2(p.y_m, p.x_m)) > env.cone_rad) return false;
+  if (std::fabs(flow_glide_angle(p, s.z_m) - env.glide_rad) > env.glide_tol_rad) return false;
+  if (std::fabs(wrap_pi(to_runway_heading(f, s.chi_rad) - kPi)) > env.cone_rad) return false;
+  return s.tas_mps <= env.tas_max_mps;
+}
+
+} // namespace tma

@@ -1,0 +1,77 @@
+#pragma once
+/// @file mpc_controller.hpp
+/// @brief The MPC rolling window (report 3.10): each update builds the problem of the
+/// aircraft active now, solves it with SMC, and keeps each aircraft's plan so the next
+/// update can warm-start from it shifted one step.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "airport.hpp"
+#include "objective.hpp"
+#include "rollout_backend.hpp"
+#include "smc_optimiser.hpp"
+
+namespace tma {
+
+/// An aircraft as the controller receives it at an update.
+struct ActiveAircraft {
+  std::string id;
+  Role role = Role::Arrival;
+  AircraftState state;
+  int perf_index = 0;            ///< into the controller's performance table
+  real desired_bearing_rad = 0;  ///< departures, CCW from east
+  real target_alt_m = 10000.0f;
+  real target_tas_mps = 128.6f;
+};
+
+/// The advice for one aircraft.
+struct AircraftPlan {
+  std::string id;
+  std::vector<Control> controls;          ///< [H]; controls[0] is applied now
+  std::vector<AircraftState> predicted;   ///< [H] nominal-wind prediction
+  CostBreakdown costs;                    ///< per-term costs of the nominal prediction
+  bool feasible = false;                  ///< nonzero weight in the chosen particle
+  bool predicted_landing = false;
+};
+
+struct UpdateResult {
+  BackendStatus status;
+  std::vector<AircraftPlan> plans;  ///< in the order of the input aircraft
+  int iterations_done = 0;
+  bool stopped_early = false;
+  long long rollouts = 0;
+  double solve_ms = 0;
+  int infeasible_aircraft = 0;
+};
+
+class MpcController {
+ public:
+  MpcController(ModelSettings model, SmcSettings smc, std::vector<PerformanceParams> perf_table,
+                RunwayFrame arrival_runway, WindModel wind, std::unique_ptr<RolloutBackend> backend);
+
+  /// Solves one update for the given aircraft. Aircraft absent from `aircraft` are
+  /// forgotten (landed, exited).
+  UpdateResult update(std::uint32_t update_index, const std::vector<ActiveAircraft>& aircraft,
+                      std::optional<SteadyTime> deadline = std::nullopt);
+
+  /// The previous plan of an aircraft shifted by `steps` (last control repeated), if any.
+  std::optional<std::vector<Control>> shifted_plan(const std::string& id, int steps) const;
+
+  const ModelSettings& model() const { return model_; }
+  const SmcSettings& smc() const { return smc_; }
+  const RolloutBackend& backend() const { return *backend_; }
+
+ private:
+  ModelSettings model_;
+  SmcSettings smc_;
+  std::vector<PerformanceParams> perf_table_;
+  RunwayFrame arrival_runway_;
+  WindModel wind_;
+  std::unique_ptr<RolloutBackend> backend_;
+  std::map<std::string, std::vector<Control>> previous_;
+};
+
+} // namespace tma

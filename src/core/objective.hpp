@@ -1,0 +1,55 @@
+#pragma once
+/// @file objective.hpp
+/// @brief The small stack that combines the cost terms (STYLE 4): horizon means of the
+/// per-step terms (SPEC E2) weighted by the report's alphas into J_T in [0, 1].
+#include "hd.hpp"
+#include "model_settings.hpp"
+
+namespace tma {
+
+/// Per-term values of one aircraft's plan, each in [0, 1] (1 best). Departures use
+/// bearing, fuel, altitude, speed; arrivals use heading, descent, fuel.
+struct CostBreakdown {
+  real bearing = 0;
+  real fuel = 0;
+  real altitude = 0;
+  real speed = 0;
+  real heading = 0;
+  real descent = 0;
+  real total = 0;
+};
+
+/// Running sums of the per-step terms over the horizon.
+struct TermSums {
+  real a = 0;  ///< departure bearing | arrival heading
+  real b = 0;  ///< departure altitude | arrival descent angle
+  real c = 0;  ///< departure speed | unused
+  real burn_kg = 0;
+};
+
+/// J^D_T = sum alpha_j J^D_j, with the per-step terms averaged over the H predicted steps.
+TMA_HD inline CostBreakdown departure_objective(const DepartureWeights& w, const TermSums& s,
+                                                int horizon, real fuel_term) {
+  const real inv_h = 1.0f / static_cast<real>(horizon);
+  CostBreakdown c;
+  c.bearing = s.a * inv_h;
+  c.altitude = s.b * inv_h;
+  c.speed = s.c * inv_h;
+  c.fuel = fuel_term;
+  c.total = w.bearing * c.bearing + w.fuel * c.fuel + w.altitude * c.altitude + w.speed * c.speed;
+  return c;
+}
+
+/// J^A_T = sum alpha~_j J^A_j (SPEC E7 weights).
+TMA_HD inline CostBreakdown arrival_objective(const ArrivalWeights& w, const TermSums& s,
+                                              int horizon, real fuel_term) {
+  const real inv_h = 1.0f / static_cast<real>(horizon);
+  CostBreakdown c;
+  c.heading = s.a * inv_h;
+  c.descent = s.b * inv_h;
+  c.fuel = fuel_term;
+  c.total = w.heading * c.heading + w.descent * c.descent + w.fuel * c.fuel;
+  return c;
+}
+
+} // namespace tma

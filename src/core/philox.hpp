@@ -1,0 +1,101 @@
+#pragma once
+/// @file philox.hpp
+/// @brief Counter-based Philox4x32-10 generator (Salmon et al., SC'11), host-device, so a
+/// run replays exactly and the CPU and GPU draw the same numbers (ARCHITECTURE decision 4).
+#include <cmath>
+#include <cstdint>
+
+#include "constants.hpp"
+#include "hd.hpp"
+
+namespace tma {
+
+struct Philox4x32 {
+  std::uint32_t v[4];
+};
+
+TMA_HD inline void philox_mulhilo(std::uint32_t a, std::uint32_t b, std::uint32_t& hi,
+                                  std::uint32_t& lo) {
+  const std::uint64_t p = static_cast<std::uint64_t>(a) * static_cast<std::uint64_t>(b);
+  hi = static_cast<std::uint32_t>(p >> 32);
+  lo = static_cast<std::uint32_t>(p);
+}
+
+/// Ten rounds of Philox4x32 on counter c with key k.
+TMA_HD inline Philox4x32 philox4x32_10(Philox4x32 c, std::uint32_t k0, std::uint32_t k1) {
+  constexpr std::uint32_t kM0 = 0xD2511F53u, kM1 = 0xCD9E8D57u;
+  constexpr std::uint32_t kW0 = 0x9E3779B9u, kW1 = 0xBB67AE85u;
+  for (int round = 0; round < 10; ++round) {
+    std::uint32_t hi0, lo0, hi1, lo1;
+    philox_mulhilo(kM0, c.v[0], hi0, lo0);
+    philox_mulhilo(kM1, c.v[2], hi1, lo1);
+    c = Philox4x32{{hi1 ^ c.v[1] ^ k0, lo1, hi0 ^ c.v[3] ^ k1, lo0}};
+    k0 += kW0;
+    k1 += kW1;
+  }
+  return c;
+}
+
+/// What a stream of random numbers is for; part of the counter so streams never overlap.
+enum class RngPurpose : std::uint32_t {
+  InitialControls = 1,
+  Disturbance = 2,
+  Perturbation = 3,
+  Resampling = 4,
+  PlantDisturbance = 5,
+};
+
+/// A stream keyed by (seed, purpose, update, iteration, particle, sample). Draws come in
+/// blocks of four; the block index is the stream's own counter.
+class RngStream {
+ public:
+  TMA_HD RngStream(std::uint64_t seed, RngPurpose purpose, std::uint32_t update,
+                   std::uint32_t iteration, std::uint32_t particle, std::uint32_t sample)
+      : k0_(static_cast<std::uint32_t>(seed)), k1_(static_cast<std::uint32_t>(seed >> 32)) {
+    base_[0] = particle;
+    base_[1] = (iteration << 16) ^ (sample & 0xFFFFu);
+    base_[2] = (static_cast<std::uint32_t>(purpose) << 24) ^ (update & 0xFFFFFFu);
+  }
+
+  /// Next 32 random bits.
+  TMA_HD std::uint32_t next_u32() {
+    if (used_ == 4) refill();
+    return buf_.v[used_++];
+  }
+
+  /// Uniform in the open interval (0, 1), 24 bits.
+  TMA_HD real uniform() {
+    return (static_cast<real>(next_u32() >> 8) + 0.5f) * (1.0f / 16777216.0f);
+  }
+
+  /// Standard normal by Box-Muller; the second value of each pair is kept for the next call.
+  TMA_HD real normal() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    const real u1 = uniform();
+    const real u2 = uniform();
+    const real r = std::sqrt(-2.0f * std::log(u1));
+    const real a = kTwoPi * u2;
+    spare_ = r * std::sin(a);
+    has_spare_ = true;
+    return r * std::cos(a);
+  }
+
+ private:
+  TMA_HD void refill() {
+    buf_ = philox4x32_10(Philox4x32{{block_++, base_[0], base_[1], base_[2]}}, k0_, k1_);
+    used_ = 0;
+  }
+
+  std::uint32_t k0_, k1_;
+  std::uint32_t base_[3];
+  std::uint32_t block_ = 0;
+  Philox4x32 buf_{{0, 0, 0, 0}};
+  int used_ = 4;
+  real spare_ = 0;
+  bool has_spare_ = false;
+};
+
+} // namespace tma

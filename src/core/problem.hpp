@@ -1,0 +1,35 @@
+#pragma once
+/// @file problem.hpp
+/// @brief One MPC update's optimisation problem in plain, device-friendly form.
+#include "aircraft_state.hpp"
+#include "model_settings.hpp"
+#include "performance_params.hpp"
+#include "runway_frame.hpp"
+#include "wind_iid.hpp"
+
+namespace tma {
+
+/// An aircraft as the optimiser sees it for one update.
+struct AircraftTask {
+  AircraftState initial;
+  Role role = Role::Arrival;
+  int perf_index = 0;             ///< into ProblemView::perf
+  real desired_bearing_rad = 0;   ///< departures: bearing from the ARP, CCW from east
+  real target_alt_m = 10000.0f;   ///< departures: Z_i
+  real target_tas_mps = 128.6f;   ///< departures: v_{s,D}
+  real fuel_max_kg = 1.0f;        ///< F_max = H dt FF(T_max) at the current state (SPEC E3)
+  real climb_reach_m = 0;         ///< dt v_max sin(gamma_max): altitude term's reach per step
+  real descent_reach_m = 0;       ///< dt v_max sin(-gamma_min)
+};
+
+/// Everything a rollout reads; pointers refer to host or device arrays.
+struct ProblemView {
+  int n_aircraft = 0;
+  const AircraftTask* tasks = nullptr;
+  const PerformanceParams* perf = nullptr;
+  ModelSettings model;
+  RunwayFrame arrival_runway;
+  WindModel wind;
+};
+
+} // namespace tma

@@ -1,0 +1,137 @@
+#pragma once
+/// @file rollout.hpp
+/// @brief One disturbance sample of one particle: simulate every aircraft over the horizon,
+/// check unary and binary constraints, score each aircraft (report Algorithm 1 lines
+/// "disturb" to "weighting"). This is the body both backends run (ARCHITECTURE decision 1).
+#include <cmath>
+
+#include "aircraft_state.hpp"
+#include "costs/arrival_heading.hpp"
+#include "costs/departure_altitude.hpp"
+#include "costs/departure_bearing.hpp"
+#include "costs/descent_angle.hpp"
+#include "costs/fuel.hpp"
+#include "costs/speed.hpp"
+#include "dynamics.hpp"
+#include "flight_envelope.hpp"
+#include "hd.hpp"
+#include "landing_envelope.hpp"
+#include "objective.hpp"
+#include "philox.hpp"
+#include "problem.hpp"
+#include "separation.hpp"
+#include "wind_iid.hpp"
+
+namespace tma {
+
+/// Per-aircraft outcome of one rollout.
+struct RolloutAircraft {
+  real total;          ///< J_T in [0, 1]
+  unsigned violations; ///< UnaryViolation bits; kViolSeparation for a lost separation
+  int landed_step;     ///< 1..H when it entered the landing envelope, else 0
+};
+
+/// Separation loss bit, beside the unary bits of flight_envelope.hpp.
+constexpr unsigned kViolSeparation = 1u << 4;
+
+/// Optional outputs for the chosen plan (nullptr when not wanted).
+struct RolloutRecord {
+  AircraftState* trajectory = nullptr;  ///< [n_aircraft * H], state after each step
+  CostBreakdown* costs = nullptr;       ///< [n_aircraft]
+};
+
+/// Adds the per-step terms of one aircraft at predicted step j (1-based).
+TMA_HD inline void accumulate_step_terms(const ProblemView& pv, const AircraftTask& t,
+                                         const AircraftState& s, int j, TermSums& sums) {
+  const ModelSettings& m = pv.model;
+  if (t.role == Role::Arrival) {
+    sums.a += arrival_heading_score(pv.arrival_runway, s.x_m, s.y_m, s.chi_rad);
+    sums.b += descent_angle_score(pv.arrival_runway, s.x_m, s.y_m, s.z_m, m.landing.glide_rad,
+                                  m.scales.descent_rad);
+  } else {
+    sums.a += departure_bearing_score(s.x_m, s.y_m, t.desired_bearing_rad);
+    sums.b += departure_altitude_score(s.z_m, t.initial.z_m, t.target_alt_m, j, t.climb_reach_m,
+                                       t.descent_reach_m);
+    sums.c += speed_score(s.tas_mps, t.target_tas_mps, m.scales.speed_mps);
+  }
+}
+
+/// Runs one sample. `controls` holds n_aircraft * H controls, aircraft-major. `rng` drives
+/// the disturbance; pass nullptr for the nominal (forecast-only) trajectory.
+TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls, RngStream* rng,
+                                  RolloutAircraft* out, RolloutRecord record = RolloutRecord{}) {
+  const int n = pv.n_aircraft;
+  const int h = pv.model.horizon;
+  const real dt = pv.model.dt_s;
+  AircraftState s[kMaxAircraft];
+  TermSums sums[kMaxAircraft];
+  bool landed_before[kMaxAircraft];
+  for (int i = 0; i < n; ++i) {
+    s[i] = pv.tasks[i].initial;
+    sums[i] = TermSums{};
+    landed_before[i] = false;
+    out[i].violations = 0;
+    out[i].landed_step = 0;
+  }
+  WindState ws;
+  for (int k = 0; k < h; ++k) {
+    if (rng != nullptr) {
+      if (k == 0) wind_begin(pv.wind, *rng, ws);
+      else wind_advance(pv.wind, *rng, ws);
+    }
+    for (int i = 0; i < n; ++i) {
+      const AircraftTask& t = pv.tasks[i];
+      if (landed_before[i]) {  // report 3.10: a landed arrival scores 1 for the rest
+        sums[i].a += 1.0f;
+        sums[i].b += 1.0f;
+        sums[i].c += 1.0f;
+        continue;
+      }
+      const PerformanceParams& perf = pv.perf[t.perf_index];
+      const Control c = controls[i * h + k];
+      const Wind w = rng != nullptr ? wind_at(pv.wind, ws, s[i].x_m, s[i].y_m, s[i].z_m)
+                                    : Wind{pv.wind.nominal_u_mps, pv.wind.nominal_v_mps};
+      const AeroConfig cfg = aero_config_for(pv.model.approach, t.role, pv.arrival_runway, s[i]);
+      const StepResult r = step_dynamics(perf, cfg, s[i], c, w, dt);
+      s[i] = r.next;
+      sums[i].burn_kg += r.fuel_kg;
+      out[i].violations |= check_control_envelope(pv.model.envelope, c);
+      out[i].violations |= check_state_envelope(pv.model.envelope, s[i], perf.oew_kg);
+      accumulate_step_terms(pv, t, s[i], k + 1, sums[i]);
+      if (t.role == Role::Arrival && out[i].landed_step == 0 &&
+          in_landing_envelope(pv.model.landing, pv.arrival_runway, s[i])) {
+        out[i].landed_step = k + 1;
+      }
+      if (record.trajectory != nullptr) record.trajectory[i * h + k] = s[i];
+    }
+    // Binary constraints among aircraft still flying at this step (report eq. avoidance):
+    // a loss zeroes both aircraft's weights.
+    for (int i = 0; i < n; ++i) {
+      if (landed_before[i]) continue;
+      for (int j = i + 1; j < n; ++j) {
+        if (landed_before[j]) continue;
+        if (!separated(pv.model.separation, s[i], s[j])) {
+          out[i].violations |= kViolSeparation;
+          out[j].violations |= kViolSeparation;
+        }
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      if (out[i].landed_step != 0) landed_before[i] = true;
+      if (landed_before[i] && record.trajectory != nullptr && out[i].landed_step != k + 1) {
+        record.trajectory[i * h + k] = s[i];  // a landed aircraft stays where it landed
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const AircraftTask& t = pv.tasks[i];
+    const real fuel_term = fuel_score(sums[i].burn_kg, t.fuel_max_kg);
+    const CostBreakdown c = t.role == Role::Arrival
+                                ? arrival_objective(pv.model.arrival_weights, sums[i], h, fuel_term)
+                                : departure_objective(pv.model.departure_weights, sums[i], h, fuel_term);
+    out[i].total = c.total;
+    if (record.costs != nullptr) record.costs[i] = c;
+  }
+}
+
+} // namespace tma

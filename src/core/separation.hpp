@@ -1,0 +1,29 @@
+#pragma once
+/// @file separation.hpp
+/// @brief Binary cylinder separation (report eq. avoidance, SPEC C7).
+#include <cmath>
+
+#include "aircraft_state.hpp"
+#include "hd.hpp"
+#include "model_settings.hpp"
+
+namespace tma {
+
+/// True when two aircraft are separated: horizontally at least the horizontal minimum
+/// apart, or vertically at least the vertical minimum apart.
+TMA_HD inline bool separated(const SeparationMinima& m, const AircraftState& a,
+                             const AircraftState& b) {
+  const real dx = a.x_m - b.x_m;
+  const real dy = a.y_m - b.y_m;
+  return dx * dx + dy * dy >= m.horizontal_m * m.horizontal_m ||
+         std::fabs(a.z_m - b.z_m) >= m.vertical_m;
+}
+
+/// Horizontal distance (m).
+TMA_HD inline real horizontal_distance_m(const AircraftState& a, const AircraftState& b) {
+  const real dx = a.x_m - b.x_m;
+  const real dy = a.y_m - b.y_m;
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+} // namespace tma

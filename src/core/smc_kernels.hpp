@@ -1,0 +1,50 @@
+#pragma once
+/// @file smc_kernels.hpp
+/// @brief Per-particle pieces of Algorithm 1 shared by both backends: uniform initial
+/// controls, Gaussian perturbation clipped to bounds, and the systematic (Kitagawa)
+/// resampling search.
+#include <cmath>
+
+#include "aircraft_state.hpp"
+#include "hd.hpp"
+#include "model_settings.hpp"
+#include "philox.hpp"
+#include "smc_settings.hpp"
+
+namespace tma {
+
+TMA_HD inline real clamp_real(real v, real lo, real hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+/// A control drawn uniformly within the bounds (report 3.2, Algorithm 1 line "initial").
+TMA_HD inline Control uniform_control(const EnvelopeLimits& e, RngStream& rng) {
+  Control c;
+  c.throttle = rng.uniform();
+  c.bank_rad = -e.bank_max_rad + 2.0f * e.bank_max_rad * rng.uniform();
+  c.climb_rad = e.climb_min_rad + (e.climb_max_rad - e.climb_min_rad) * rng.uniform();
+  return c;
+}
+
+/// Adds Gaussian white noise and clips to the bounds (Algorithm 1 line "perturb").
+TMA_HD inline Control perturb_control(const EnvelopeLimits& e, const PerturbationSigma& p,
+                                      Control c, RngStream& rng) {
+  c.throttle = clamp_real(c.throttle + p.throttle * rng.normal(), 0.0f, 1.0f);
+  c.bank_rad = clamp_real(c.bank_rad + p.bank_rad * rng.normal(), -e.bank_max_rad, e.bank_max_rad);
+  c.climb_rad = clamp_real(c.climb_rad + p.climb_rad * rng.normal(), e.climb_min_rad, e.climb_max_rad);
+  return c;
+}
+
+/// Systematic resampling: the ancestor of new particle l is the first index whose
+/// cumulative normalised weight reaches (u0 + l) / L. `cdf` is non-decreasing with
+/// cdf[L-1] = 1.
+TMA_HD inline int systematic_ancestor(const double* cdf, int count, double u0, int l) {
+  const double u = (u0 + static_cast<double>(l)) / static_cast<double>(count);
+  int lo = 0, hi = count - 1;
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (cdf[mid] >= u) hi = mid;
+    else lo = mid + 1;
+  }
+  return lo;
+}
+
+} // namespace tma
