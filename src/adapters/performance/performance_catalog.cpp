@@ -1,0 +1,136 @@
+#include "performance_catalog.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "adapters/performance/openap_loader.hpp"
+#include "core/performance.hpp"
+
+namespace tma::performance {
+namespace {
+
+constexpr const char* kFallbackType = "A320";
+
+std::string tonnes(double kg) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f t", kg / 1000.0);
+  return buf;
+}
+
+} // namespace
+
+PerformanceCatalog::PerformanceCatalog(const std::string& openap_dir) {
+  if (!openap_dir.empty()) {
+    const OpenapFolder folder(openap_dir);
+    // Every type is loaded here, once, so that a bad file fails at start-up and resolve()
+    // never throws; the nearest-MTOW rule needs every candidate's MTOW anyway.
+    for (const std::string& type : folder.aircraft_types()) {
+      OpenapType t = load_openap_type(folder, type);
+      if (t.complete) {
+        complete_.emplace(type, t.params);
+      } else {
+        incomplete_mtow_.emplace(type, t.mtow_kg);
+        incomplete_why_.emplace(type, t.missing);
+      }
+    }
+    synonyms_ = folder.synonyms();
+  }
+  if (complete_.find(kFallbackType) == complete_.end()) complete_.emplace(kFallbackType, a320_performance());
+}
+
+std::vector<std::string> PerformanceCatalog::types_with_data() const {
+  std::vector<std::string> out;
+  for (const auto& [type, p] : complete_) out.push_back(type);
+  return out;
+}
+
+const PerformanceParams* PerformanceCatalog::find(const std::string& icao_type) const {
+  const auto it = complete_.find(normalise_type(icao_type));
+  return it == complete_.end() ? nullptr : &it->second;
+}
+
+int PerformanceCatalog::row(const std::string& model_type, bool surrogate) {
+  const auto key = std::make_pair(model_type, surrogate);
+  const auto it = rows_.find(key);
+  if (it != rows_.end()) return it->second;
+  PerformanceParams p = complete_.at(model_type);
+  p.surrogate = surrogate;
+  const int index = static_cast<int>(table_.size());
+  table_.push_back(p);
+  table_types_.push_back(model_type);
+  rows_.emplace(key, index);
+  return index;
+}
+
+TypeResolution PerformanceCatalog::surrogate_for(const std::string& type,
+                                                 std::optional<double> mtow_hint_kg) const {
+  TypeResolution r;
+  r.surrogate = true;
+  std::string why;
+  if (type.empty()) {
+    why = "no aircraft type given";
+  } else {
+    const auto inc = incomplete_why_.find(type);
+    why = inc != incomplete_why_.end() ? inc->second : "no performance data for " + type;
+  }
+
+  // 1. OpenAP's synonym table.
+  const auto syn = synonyms_.find(type);
+  if (syn != synonyms_.end()) {
+    if (complete_.count(syn->second) != 0) {
+      r.model_type = syn->second;
+      r.reason = why + "; OpenAP synonym " + syn->second;
+      return r;
+    }
+    why += "; its synonym " + syn->second + " has no data either";
+  }
+
+  // 2. The nearest type with data by MTOW, when the MTOW is known: from the type's own
+  // aircraft file, else from the caller's hint.
+  double mtow = 0;
+  std::string mtow_from;
+  const auto known = incomplete_mtow_.find(type);
+  if (known != incomplete_mtow_.end()) {
+    mtow = known->second;
+    mtow_from = "aircraft file";
+  } else if (mtow_hint_kg && std::isfinite(*mtow_hint_kg) && *mtow_hint_kg > 0) {
+    mtow = *mtow_hint_kg;
+    mtow_from = "hint";
+  }
+  if (mtow > 0) {
+    std::string best;
+    double best_diff = 0;
+    for (const auto& [candidate, p] : complete_) {  // sorted: ties go to the first name
+      const double diff = std::fabs(static_cast<double>(p.mtow_kg) - mtow);
+      if (best.empty() || diff < best_diff) {
+        best = candidate;
+        best_diff = diff;
+      }
+    }
+    r.model_type = best;
+    r.reason = why + "; nearest type by MTOW (" + tonnes(mtow) + " from " + mtow_from + "): " + best + " (" +
+               tonnes(complete_.at(best).mtow_kg) + ")";
+    return r;
+  }
+
+  // 3. The A320.
+  r.model_type = kFallbackType;
+  r.reason = why + "; MTOW unknown, the A320 stands in";
+  return r;
+}
+
+TypeResolution PerformanceCatalog::resolve(const std::string& icao_type, std::optional<double> mtow_hint_kg) {
+  const std::string type = normalise_type(icao_type);
+  TypeResolution r;
+  if (!type.empty() && complete_.count(type) != 0) {
+    r.model_type = type;
+    r.surrogate = false;
+  } else {
+    r = surrogate_for(type, mtow_hint_kg);
+  }
+  r.requested_type = icao_type;
+  r.index = row(r.model_type, r.surrogate);
+  return r;
+}
+
+} // namespace tma::performance

@@ -1,0 +1,65 @@
+#pragma once
+/// @file performance_catalog.hpp
+/// @brief Resolves any ICAO aircraft type to a row of a performance table (SPEC "Unknown
+/// aircraft types"): the type's own OpenAP data, else a flagged surrogate from OpenAP's
+/// synonym table, else the nearest type with data by MTOW (when the MTOW is known), else the
+/// A320. An aircraft is never dropped because its type is unknown.
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/performance_params.hpp"
+
+namespace tma::performance {
+
+/// How one requested type was resolved.
+struct TypeResolution {
+  int index = 0;               ///< into PerformanceCatalog::table()
+  std::string requested_type;  ///< as given
+  std::string model_type;      ///< upper-case type whose data is used
+  bool surrogate = false;      ///< data borrowed from another type
+  std::string reason;          ///< why a surrogate, and which rule chose it; empty otherwise
+};
+
+class PerformanceCatalog {
+ public:
+  /// With an empty path only the built-in A320 (`tma::a320_performance()`) is known. With an
+  /// OpenAP folder every type there with full data is loaded once, here; a type with an
+  /// aircraft file but no fuel model or engine row is remembered (with its MTOW) as needing a
+  /// surrogate. The A320 fallback is the folder's A320 when complete, else the built-in.
+  /// Throws PerformanceDataError (a std::runtime_error) naming the file and field when the
+  /// folder or a file in it is missing, unreadable or holds bad values.
+  explicit PerformanceCatalog(const std::string& openap_dir = {});
+
+  /// Case-insensitive. `mtow_hint_kg` (e.g. from a flight plan's weight class) is used for
+  /// the nearest-MTOW rule only when the type has no aircraft file giving its MTOW. Never
+  /// throws for an unknown or malformed type. Appends a table row the first time a
+  /// (model type, surrogate) pair is used; earlier indices stay valid.
+  TypeResolution resolve(const std::string& icao_type, std::optional<double> mtow_hint_kg = std::nullopt);
+
+  /// Rows handed out by resolve(); a model type appears once as itself and at most once as
+  /// a surrogate (whose row has `surrogate` set).
+  const std::vector<PerformanceParams>& table() const { return table_; }
+  /// Model type of each table row.
+  const std::vector<std::string>& table_types() const { return table_types_; }
+  /// Upper-case types with full data, sorted (always includes A320).
+  std::vector<std::string> types_with_data() const;
+  /// Parameters of a type with full data (nullptr when it has none); case-insensitive.
+  const PerformanceParams* find(const std::string& icao_type) const;
+
+ private:
+  int row(const std::string& model_type, bool surrogate);
+  TypeResolution surrogate_for(const std::string& type, std::optional<double> mtow_hint_kg) const;
+
+  std::map<std::string, PerformanceParams> complete_;  // upper type -> finalised params
+  std::map<std::string, double> incomplete_mtow_;      // types with an aircraft file only
+  std::map<std::string, std::string> incomplete_why_;
+  std::map<std::string, std::string> synonyms_;        // upper orig -> upper new
+  std::vector<PerformanceParams> table_;
+  std::vector<std::string> table_types_;
+  std::map<std::pair<std::string, bool>, int> rows_;
+};
+
+} // namespace tma::performance
