@@ -9,7 +9,14 @@ add_library(tma_core STATIC
   smc_optimiser.cpp
   smc_problem.cpp
   thread_pool.cpp
+  wind_covariance.cpp
+  wind_field.cpp
+  wind_settings.cpp
+  wind_truth.cpp
 )
 target_include_directories(tma_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(tma_core PRIVATE ${TMA_WARNINGS})
 target_link_libraries(tma_core PUBLIC Threads::Threads)
+# Eigen only inside .cpp files (the wind's Cholesky factors), never in a public header.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+target_link_libraries(tma_core PRIVATE Eigen3::Eigen)

@@ -8,6 +8,7 @@
 #include "flight_envelope.hpp"
 #include "landing_envelope.hpp"
 #include "separation.hpp"
+#include "wind_truth.hpp"
 
 namespace tma {
 
@@ -46,6 +47,8 @@ SimResult run_closed_loop(const Airport& airport, const Scenario& scenario, MpcC
     res.aircraft[i].entry_step = a.entry_step;
   }
   double solve_sum = 0;
+  // The truth wind: one realisation evolving over the whole run, shared by every aircraft.
+  WindTruth wind_truth(plant.wind, model, plant.seed);
   int step = 0;
   for (; step < scenario.max_steps; ++step) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -72,10 +75,7 @@ SimResult run_closed_loop(const Airport& airport, const Scenario& scenario, MpcC
     solve_sum += upd.solve_ms;
     res.max_solve_ms = std::max(res.max_solve_ms, upd.solve_ms);
 
-    // The truth wind of this step, shared by every aircraft (its own realisation).
-    RngStream wind_rng(plant.seed, RngPurpose::PlantDisturbance, static_cast<std::uint32_t>(step), 0, 0, 0);
-    WindState ws;
-    wind_begin(plant.wind, wind_rng, ws);
+    wind_truth.advance_to(step);
 
     for (std::size_t f = 0; f < flying.size(); ++f) {
       const std::size_t i = flying[f];
@@ -84,7 +84,7 @@ SimResult run_closed_loop(const Airport& airport, const Scenario& scenario, MpcC
       const PerformanceParams& perf = perf_table[static_cast<std::size_t>(a.perf_index)];
       const bool have_plan = upd.status.ok && f < upd.plans.size();
       const Control c = have_plan ? upd.plans[f].controls.front() : hold_control();
-      const Wind w = wind_at(plant.wind, ws, state[i].x_m, state[i].y_m, state[i].z_m);
+      const Wind w = wind_truth.at(state[i].x_m, state[i].y_m, state[i].z_m);
       const AeroConfig cfg = aero_config_for(model.approach, a.role, arrival_rwy, state[i]);
       const StepResult sr = step_dynamics(perf, cfg, state[i], c, w, model.dt_s);
       state[i] = sr.next;
@@ -95,7 +95,7 @@ SimResult run_closed_loop(const Airport& airport, const Scenario& scenario, MpcC
       const bool finish_now = [&] {
         if (state[i].z_m < 0.0f) { r.outcome = Outcome::Failed; r.failure = "flew into the ground"; return true; }
         if (state[i].mass_kg < perf.oew_kg) { r.outcome = Outcome::Failed; r.failure = "out of fuel"; return true; }
-        if (a.role == Role::Arrival && in_landing_envelope(model.landing, arrival_rwy, state[i])) {
+        if (a.role == Role::Arrival && in_landing_envelope(model.landing, arrival_rwy, model.flow.max_radius_m, state[i])) {
           r.outcome = Outcome::Landed;
           return true;
         }

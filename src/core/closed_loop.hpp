@@ -11,6 +11,7 @@
 #include "airport.hpp"
 #include "mpc_controller.hpp"
 #include "scenario.hpp"
+#include "wind_settings.hpp"
 
 namespace tma {
 
@@ -69,7 +70,7 @@ struct SimResult {
 };
 
 struct PlantSettings {
-  WindModel wind;             ///< the truth realisation's model
+  WindSettings wind;          ///< the truth realisation's model
   std::uint64_t seed = 2;     ///< plant disturbance seed
 };
 

@@ -19,10 +19,10 @@ AircraftState arrival_entry_state(const Airport& airport, const ModelSettings& m
   AircraftState s;
   s.x_m = airport.tma_radius_m * std::cos(theta);
   s.y_m = airport.tma_radius_m * std::sin(theta);
-  const real s_to_go = flow_distance_to_go_m(to_runway_frame(f, s.x_m, s.y_m));
+  const real s_to_go = flow_distance_to_go_m(to_runway_frame(f, s.x_m, s.y_m), model.flow.max_radius_m);
   s.z_m = std::clamp(std::tan(model.landing.glide_rad) * s_to_go, 1000.0f, 4000.0f);
   s.tas_mps = 128.6f;
-  s.chi_rad = flow_heading(f, s.x_m, s.y_m);
+  s.chi_rad = flow_heading(f, model.flow.max_radius_m, s.x_m, s.y_m);
   s.mass_kg = arrival_mass_kg(perf);
   return s;
 }

@@ -1,6 +1,18 @@
 #pragma once
 /// @file flow_field.hpp
-/// @brief The arrival flow field and the glide angle along it (SPEC E4, E5; report eq. flow).
+/// @brief The arrival flow field and the glide angle along it (SPEC E4, E5; report eq. flow),
+/// with a bounded turn radius.
+///
+/// SPEC E4's field lines are circles through the threshold tangent to the approach axis:
+/// chi_hat = 2 theta + pi, theta = atan2(y, x) in the runway frame. A point at (x, y) lies on
+/// the circle of centre (0, r), r = (x^2 + y^2) / (2 y). Behind the runway r grows without
+/// bound, and on the axis behind it (theta = pi) the field points straight away from the
+/// airport: an arrival entering there follows it out of the TMA for ever (measured: the
+/// report's due-west arrival never came back in 2,000 s). So the field keeps E4 wherever
+/// |r| <= R_max and, outside the two limit circles of radius R_max (centres (0, +-R_max)),
+/// points along the tangent from the aircraft to the limit circle on its side, then around
+/// that circle to the threshold. On the boundary the two agree (continuous), R_max = 0
+/// means unbounded (pure E4), and on the approach axis in front both give chi_hat = pi.
 #include <cmath>
 
 #include "angles.hpp"
@@ -9,33 +21,63 @@
 
 namespace tma {
 
-/// Flow-field heading in the runway frame at (x, y): chi_hat = 2 theta + pi, theta =
-/// atan2(y, x) (SPEC E4). The field lines are circles through the threshold tangent to the
-/// approach axis.
-TMA_HD inline real flow_heading_runway(RunwayPoint p) {
-  return wrap_pi(2.0f * std::atan2(p.y_m, p.x_m) + kPi);
+/// Heading and distance to go of the field at one point, runway frame.
+struct FlowSample {
+  real heading;      ///< chi_hat in the runway frame
+  real distance_m;   ///< s, along the field line to the threshold (SPEC E5)
+};
+
+/// Evaluates the field at p (runway frame). `max_radius_m` <= 0 means pure SPEC E4.
+TMA_HD inline FlowSample flow_sample(RunwayPoint p, real max_radius_m) {
+  const real d2 = p.x_m * p.x_m + p.y_m * p.y_m;
+  const real d = std::sqrt(d2);
+  const real theta = std::atan2(p.y_m, p.x_m);
+  const bool bounded = max_radius_m > 0.0f && d2 > 2.0f * max_radius_m * std::fabs(p.y_m);
+  if (!bounded) {
+    // SPEC E4 and E5: chi_hat = 2 theta + pi, s = d |theta| / sin|theta|.
+    const real at = std::fabs(theta);
+    real s = d;
+    if (at > 1e-4f) {
+      const real sn = std::sin(at);
+      s = d * at / (sn > 1e-3f ? sn : 1e-3f);
+    }
+    return {wrap_pi(2.0f * theta + kPi), s};
+  }
+  // Outside the limit circle on the aircraft's side (the +y side on the axis itself):
+  // clockwise around (0, +R) for y >= 0, counter-clockwise around (0, -R) for y < 0.
+  const real side = p.y_m >= 0.0f ? 1.0f : -1.0f;
+  const real r = max_radius_m;
+  const real cx = 0.0f, cy = side * r;
+  const real dx = cx - p.x_m, dy = cy - p.y_m;
+  const real dc = std::sqrt(dx * dx + dy * dy);
+  const real alpha = std::asin(r / dc);           // between the centre line and the tangent
+  const real heading = std::atan2(dy, dx) + side * alpha;  // centre on the right when clockwise
+  const real tangent_len = std::sqrt(dc * dc - r * r);
+  const real tx = p.x_m + tangent_len * std::cos(heading);
+  const real ty = p.y_m + tangent_len * std::sin(heading);
+  // Arc from the tangent point to the threshold (at angle -side * pi/2 about the centre),
+  // in the direction of travel.
+  const real a_t = std::atan2(ty - cy, tx - cx);
+  const real a_o = -side * 0.5f * kPi;
+  real sweep = side * (a_t - a_o);
+  sweep = std::fmod(sweep, kTwoPi);
+  if (sweep < 0.0f) sweep += kTwoPi;
+  return {wrap_pi(heading), tangent_len + r * sweep};
 }
 
 /// Flow-field heading in the local frame.
-TMA_HD inline real flow_heading(const RunwayFrame& f, real x_m, real y_m) {
-  return wrap_pi(flow_heading_runway(to_runway_frame(f, x_m, y_m)) + f.axis_chi_rad);
+TMA_HD inline real flow_heading(const RunwayFrame& f, real max_radius_m, real x_m, real y_m) {
+  return wrap_pi(flow_sample(to_runway_frame(f, x_m, y_m), max_radius_m).heading + f.axis_chi_rad);
 }
 
-/// Distance to go along the flow arc: s = d |theta| / sin|theta|, s = d at theta = 0
-/// (SPEC E5). Behind the runway (theta -> pi) the arc length grows without bound; it is
-/// capped where sin|theta| falls below 1e-3.
-TMA_HD inline real flow_distance_to_go_m(RunwayPoint p) {
-  const real d = std::sqrt(p.x_m * p.x_m + p.y_m * p.y_m);
-  const real theta = std::fabs(std::atan2(p.y_m, p.x_m));
-  if (theta < 1e-4f) return d;
-  real s = std::sin(theta);
-  s = s > 1e-3f ? s : 1e-3f;
-  return d * theta / s;
+/// Distance to go along the field line (SPEC E5).
+TMA_HD inline real flow_distance_to_go_m(RunwayPoint p, real max_radius_m) {
+  return flow_sample(p, max_radius_m).distance_m;
 }
 
-/// Glide angle to the threshold along the flow arc: beta = atan2(z, s) (SPEC E5).
-TMA_HD inline real flow_glide_angle(RunwayPoint p, real z_m) {
-  return std::atan2(z_m, flow_distance_to_go_m(p));
+/// Glide angle to the threshold along the field line: beta = atan2(z, s) (SPEC E5).
+TMA_HD inline real flow_glide_angle(RunwayPoint p, real max_radius_m, real z_m) {
+  return std::atan2(z_m, flow_distance_to_go_m(p, max_radius_m));
 }
 
 } // namespace tma

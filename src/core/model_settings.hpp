@@ -50,17 +50,31 @@ struct DepartureWeights {
   real speed = 0.25f;
 };
 
-/// Arrival cost weights (SPEC E7): flow-field heading, descent angle, fuel.
+/// Arrival cost weights (SPEC E7): flow-field heading, descent angle, fuel, and the
+/// approach-speed extension (costs/approach_speed.hpp; 0 keeps the report's cost).
 struct ArrivalWeights {
   real heading = 0.25f;
   real descent = 0.65f;
   real fuel = 0.10f;
+  real speed = 0.0f;
+};
+
+/// Nominal approach-speed profile of the approach-speed term.
+struct ApproachSpeedProfile {
+  real entry_tas_mps = 128.6f;  ///< far from the runway: 250 kt
+  real gate_tas_mps = 85.0f;    ///< at the landing envelope's radius, under P_vs
+  real ramp_m = 20000.0f;       ///< arc distance over which the speed falls
 };
 
 /// Scales of the terms that have no natural bound (SPEC E8).
 struct CostScales {
   real speed_mps = 50.0f;
   real descent_rad = 10.0f * kDegToRad;
+};
+
+/// Arrival flow field (flow_field.hpp): SPEC E4 circles, bounded in radius.
+struct FlowFieldSettings {
+  real max_radius_m = 15000.0f;  ///< R_max; 0 = unbounded (pure SPEC E4)
 };
 
 /// Everything the rollout needs besides the aircraft themselves.
@@ -71,9 +85,11 @@ struct ModelSettings {
   EnvelopeLimits envelope;
   SeparationMinima separation;
   LandingEnvelope landing;
+  FlowFieldSettings flow;
   ApproachConfigSettings approach;
   DepartureWeights departure_weights;
   ArrivalWeights arrival_weights;
+  ApproachSpeedProfile approach_speed;
   CostScales scales;
 };
 

@@ -10,9 +10,9 @@ namespace tma {
 
 MpcController::MpcController(ModelSettings model, SmcSettings smc,
                              std::vector<PerformanceParams> perf_table, RunwayFrame arrival_runway,
-                             WindModel wind, std::unique_ptr<RolloutBackend> backend)
+                             const WindSettings& wind, std::unique_ptr<RolloutBackend> backend)
     : model_(model), smc_(smc), perf_table_(std::move(perf_table)), arrival_runway_(arrival_runway),
-      wind_(wind), backend_(std::move(backend)) {}
+      wind_(wind, model_), backend_(std::move(backend)) {}
 
 std::optional<std::vector<Control>> MpcController::shifted_plan(const std::string& id, int steps) const {
   const auto it = previous_.find(id);
@@ -39,6 +39,9 @@ UpdateResult MpcController::update(std::uint32_t update_index,
   problem.perf = perf_table_;
   problem.arrival_runway = arrival_runway_;
   problem.wind = wind_;
+  // Updates are one step dt apart (report 3.10), so update k starts at k dt: the clock
+  // of the nominal wind's forecasts, the same as the plant's.
+  problem.start_time_s = static_cast<real>(update_index) * model_.dt_s;
   std::vector<Control> warm(static_cast<std::size_t>(n * h));
   std::vector<unsigned char> warm_mask(static_cast<std::size_t>(n), 0);
   for (int i = 0; i < n; ++i) {

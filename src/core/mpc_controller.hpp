@@ -13,6 +13,8 @@
 #include "objective.hpp"
 #include "rollout_backend.hpp"
 #include "smc_optimiser.hpp"
+#include "wind_field.hpp"
+#include "wind_settings.hpp"
 
 namespace tma {
 
@@ -50,7 +52,7 @@ struct UpdateResult {
 class MpcController {
  public:
   MpcController(ModelSettings model, SmcSettings smc, std::vector<PerformanceParams> perf_table,
-                RunwayFrame arrival_runway, WindModel wind, std::unique_ptr<RolloutBackend> backend);
+                RunwayFrame arrival_runway, const WindSettings& wind, std::unique_ptr<RolloutBackend> backend);
 
   /// Solves one update for the given aircraft. Aircraft absent from `aircraft` are
   /// forgotten (landed, exited).
@@ -69,7 +71,7 @@ class MpcController {
   SmcSettings smc_;
   std::vector<PerformanceParams> perf_table_;
   RunwayFrame arrival_runway_;
-  WindModel wind_;
+  WindField wind_;  ///< built once: its Cholesky factors serve every update
   std::unique_ptr<RolloutBackend> backend_;
   std::map<std::string, std::vector<Control>> previous_;
 };

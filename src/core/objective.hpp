@@ -23,7 +23,7 @@ struct CostBreakdown {
 struct TermSums {
   real a = 0;  ///< departure bearing | arrival heading
   real b = 0;  ///< departure altitude | arrival descent angle
-  real c = 0;  ///< departure speed | unused
+  real c = 0;  ///< departure speed | arrival approach speed
   real burn_kg = 0;
 };
 
@@ -40,15 +40,16 @@ TMA_HD inline CostBreakdown departure_objective(const DepartureWeights& w, const
   return c;
 }
 
-/// J^A_T = sum alpha~_j J^A_j (SPEC E7 weights).
+/// J^A_T = sum alpha~_j J^A_j (SPEC E7 weights, plus the optional approach-speed term).
 TMA_HD inline CostBreakdown arrival_objective(const ArrivalWeights& w, const TermSums& s,
                                               int horizon, real fuel_term) {
   const real inv_h = 1.0f / static_cast<real>(horizon);
   CostBreakdown c;
   c.heading = s.a * inv_h;
   c.descent = s.b * inv_h;
+  c.speed = s.c * inv_h;
   c.fuel = fuel_term;
-  c.total = w.heading * c.heading + w.descent * c.descent + w.fuel * c.fuel;
+  c.total = w.heading * c.heading + w.descent * c.descent + w.fuel * c.fuel + w.speed * c.speed;
   return c;
 }
 

@@ -55,6 +55,9 @@ std::string validate_performance(const PerformanceParams& p) {
     if (!ok) why << what << "; ";
   };
   need(p.mtow_kg > p.oew_kg && p.oew_kg > 0, "need 0 < OEW < MTOW");
+  need(p.fuel_capacity_l > 0, "need a positive fuel capacity");
+  need(p.cd0_gear >= 0 && p.flap_lambda_f >= 0 && p.flap_cf_c >= 0 && p.flap_sf_s >= 0,
+       "need non-negative gear and flap coefficients");
   need(p.wing_area_m2 > 0 && p.wing_span_m > 0, "need positive wing area and span");
   need(p.cd0 > 0 && p.k > 0, "need positive cd0 and k");
   need(p.engine_count >= 1 && p.engine_count <= 4, "need 1 to 4 engines");

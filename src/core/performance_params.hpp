@@ -6,7 +6,7 @@
 namespace tma {
 
 /// Everything the dynamics need about a type, in SI. Filled from OpenAP's files by
-/// `adapters/performance` or from the built-in A320 (`a320.hpp`). Derived coefficients
+/// `adapters/performance` or from the built-in A320 (`a320_performance()` in performance.hpp). Derived coefficients
 /// (approach configuration, thrust references) are filled by `finalise_performance`.
 struct PerformanceParams {
   // Masses (kg) and fuel capacity (litres).

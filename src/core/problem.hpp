@@ -5,7 +5,7 @@
 #include "model_settings.hpp"
 #include "performance_params.hpp"
 #include "runway_frame.hpp"
-#include "wind_iid.hpp"
+#include "wind_model.hpp"
 
 namespace tma {
 
@@ -30,6 +30,7 @@ struct ProblemView {
   ModelSettings model;
   RunwayFrame arrival_runway;
   WindModel wind;
+  real start_time_s = 0;  ///< time of the update (s since the run's start): the nominal wind's clock
 };
 
 } // namespace tma

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "aircraft_state.hpp"
+#include "costs/approach_speed.hpp"
 #include "costs/arrival_heading.hpp"
 #include "costs/departure_altitude.hpp"
 #include "costs/departure_bearing.hpp"
@@ -20,7 +21,7 @@
 #include "philox.hpp"
 #include "problem.hpp"
 #include "separation.hpp"
-#include "wind_iid.hpp"
+#include "wind_disturbance.hpp"
 
 namespace tma {
 
@@ -45,9 +46,13 @@ TMA_HD inline void accumulate_step_terms(const ProblemView& pv, const AircraftTa
                                          const AircraftState& s, int j, TermSums& sums) {
   const ModelSettings& m = pv.model;
   if (t.role == Role::Arrival) {
-    sums.a += arrival_heading_score(pv.arrival_runway, s.x_m, s.y_m, s.chi_rad);
-    sums.b += descent_angle_score(pv.arrival_runway, s.x_m, s.y_m, s.z_m, m.landing.glide_rad,
-                                  m.scales.descent_rad);
+    sums.a += arrival_heading_score(pv.arrival_runway, m.flow.max_radius_m, s.x_m, s.y_m, s.chi_rad);
+    sums.b += descent_angle_score(pv.arrival_runway, m.flow.max_radius_m, s.x_m, s.y_m, s.z_m,
+                                  m.landing.glide_rad, m.scales.descent_rad);
+    if (m.arrival_weights.speed > 0.0f) {
+      sums.c += approach_speed_score(m.approach_speed, pv.arrival_runway, m.flow.max_radius_m, m.landing.radius_m,
+                                     s.x_m, s.y_m, s.tas_mps, m.scales.speed_mps);
+    }
   } else {
     sums.a += departure_bearing_score(s.x_m, s.y_m, t.desired_bearing_rad);
     sums.b += departure_altitude_score(s.z_m, t.initial.z_m, t.target_alt_m, j, t.climb_reach_m,
@@ -79,6 +84,7 @@ TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls
       if (k == 0) wind_begin(pv.wind, *rng, ws);
       else wind_advance(pv.wind, *rng, ws);
     }
+    const real t_s = pv.start_time_s + static_cast<real>(k) * dt;  // start of predicted step k+1
     for (int i = 0; i < n; ++i) {
       const AircraftTask& t = pv.tasks[i];
       if (landed_before[i]) {  // report 3.10: a landed arrival scores 1 for the rest
@@ -89,8 +95,8 @@ TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls
       }
       const PerformanceParams& perf = pv.perf[t.perf_index];
       const Control c = controls[i * h + k];
-      const Wind w = rng != nullptr ? wind_at(pv.wind, ws, s[i].x_m, s[i].y_m, s[i].z_m)
-                                    : Wind{pv.wind.nominal_u_mps, pv.wind.nominal_v_mps};
+      const Wind w = rng != nullptr ? wind_at(pv.wind, ws, s[i].x_m, s[i].y_m, s[i].z_m, t_s)
+                                    : wind_nominal_at(pv.wind.nominal, s[i].z_m, t_s);
       const AeroConfig cfg = aero_config_for(pv.model.approach, t.role, pv.arrival_runway, s[i]);
       const StepResult r = step_dynamics(perf, cfg, s[i], c, w, dt);
       s[i] = r.next;
@@ -99,7 +105,7 @@ TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls
       out[i].violations |= check_state_envelope(pv.model.envelope, s[i], perf.oew_kg);
       accumulate_step_terms(pv, t, s[i], k + 1, sums[i]);
       if (t.role == Role::Arrival && out[i].landed_step == 0 &&
-          in_landing_envelope(pv.model.landing, pv.arrival_runway, s[i])) {
+          in_landing_envelope(pv.model.landing, pv.arrival_runway, pv.model.flow.max_radius_m, s[i])) {
         out[i].landed_step = k + 1;
       }
       if (record.trajectory != nullptr) record.trajectory[i * h + k] = s[i];

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "problem.hpp"
+#include "wind_field.hpp"
 
 namespace tma {
 
@@ -13,7 +14,8 @@ struct SmcProblem {
   std::vector<PerformanceParams> perf;
   ModelSettings model;
   RunwayFrame arrival_runway;
-  WindModel wind;
+  WindField wind;          ///< owns the arrays view().wind points to
+  real start_time_s = 0;   ///< ProblemView::start_time_s
 
   int n_aircraft() const { return static_cast<int>(tasks.size()); }
   ProblemView view() const {
@@ -23,7 +25,8 @@ struct SmcProblem {
     v.perf = perf.data();
     v.model = model;
     v.arrival_runway = arrival_runway;
-    v.wind = wind;
+    v.wind = wind.view();
+    v.start_time_s = start_time_s;
     return v;
   }
 };

@@ -9,8 +9,9 @@
 
 namespace tma {
 
-TMA_HD inline real arrival_heading_score(const RunwayFrame& f, real x_m, real y_m, real chi_rad) {
-  return 1.0f - std::fabs(wrap_pi(chi_rad - flow_heading(f, x_m, y_m))) / kPi;
+TMA_HD inline real arrival_heading_score(const RunwayFrame& f, real flow_max_radius_m, real x_m, real y_m,
+                                        real chi_rad) {
+  return 1.0f - std::fabs(wrap_pi(chi_rad - flow_heading(f, flow_max_radius_m, x_m, y_m))) / kPi;
 }
 
 } // namespace tma

@@ -1,0 +1,11 @@
+find_package(yaml-cpp REQUIRED)
+add_library(tma_adapters_config STATIC
+  airport_config.cpp
+  config_node.cpp
+  scenario_config.cpp
+  solver_config.cpp
+  wind_config.cpp
+)
+target_include_directories(tma_adapters_config PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_compile_options(tma_adapters_config PRIVATE ${TMA_WARNINGS})
+target_link_libraries(tma_adapters_config PUBLIC tma_core yaml-cpp)

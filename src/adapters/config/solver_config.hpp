@@ -1,0 +1,25 @@
+#pragma once
+/// @file solver_config.hpp
+/// @brief Solver profile files (`config/solver/*.yaml`): SMC settings, MPC window and the
+/// model's constraints and cost weights.
+#include <string>
+
+#include "config_node.hpp"
+#include "core/model_settings.hpp"
+#include "core/smc_settings.hpp"
+
+namespace tma::config {
+
+struct SolverConfig {
+  std::string name = "default";
+  std::string backend = "cpu";  ///< auto | cpu | cuda
+  int cuda_device = 0;
+  SmcSettings smc;
+  ModelSettings model;
+};
+
+/// Reads a solver profile; every key optional (defaults: SPEC), unknown keys rejected.
+SolverConfig load_solver_config(const std::string& path);
+SolverConfig read_solver_config(ConfigNode& node);
+
+} // namespace tma::config

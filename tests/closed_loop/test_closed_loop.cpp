@@ -1,0 +1,85 @@
+// Closed loop (tma-sim): the report's single-aircraft sets land and leave on the report's
+// TMA and on Gatwick's runway, a head-on pair keeps separation, and runs reproduce.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+
+#include "sim_run.hpp"
+
+namespace tma::sim {
+namespace {
+
+std::string config_path(const std::string& rel) { return std::string(TMA_SOURCE_DIR) + "/config/" + rel; }
+
+SimResult run(const std::string& scenario, std::optional<std::uint64_t> seed = std::nullopt, int threads = 2) {
+  SimOptions o;
+  o.scenario_path = config_path("scenarios/" + scenario);
+  o.solver_path = config_path("solver/test.yaml");
+  o.threads = threads;
+  o.seed = seed;
+  o.write_files = false;
+  return simulate(o, nullptr);
+}
+
+void expect_all_landed(const SimResult& r) {
+  for (const AircraftResult& a : r.aircraft) {
+    EXPECT_EQ(a.outcome, Outcome::Landed) << a.id << " " << outcome_name(a.outcome) << " " << a.failure;
+    EXPECT_EQ(a.envelope_violations, 0) << a.id;
+  }
+}
+
+void expect_all_exited_on_bearing(const SimResult& r) {
+  for (const AircraftResult& a : r.aircraft) {
+    EXPECT_EQ(a.outcome, Outcome::Exited) << a.id << " " << outcome_name(a.outcome) << " " << a.failure;
+    EXPECT_LE(a.final_bearing_error_deg, 25.0) << a.id;
+    EXPECT_EQ(a.envelope_violations, 0) << a.id;
+  }
+}
+
+TEST(ClosedLoop, ReportArrivalsAllLand) {
+  const SimResult r = run("report_arrivals.yaml");
+  ASSERT_EQ(r.aircraft.size(), 12u);
+  expect_all_landed(r);
+}
+
+TEST(ClosedLoop, GatwickArrivalsAllLand) {
+  const SimResult r = run("egkk_arrivals.yaml");
+  ASSERT_EQ(r.aircraft.size(), 12u);
+  expect_all_landed(r);
+}
+
+TEST(ClosedLoop, ReportDeparturesLeaveOnTheirBearing) {
+  const SimResult r = run("report_departures.yaml");
+  ASSERT_EQ(r.aircraft.size(), 12u);
+  expect_all_exited_on_bearing(r);
+}
+
+TEST(ClosedLoop, GatwickDeparturesLeaveOnTheirBearing) {
+  const SimResult r = run("egkk_departures.yaml");
+  ASSERT_EQ(r.aircraft.size(), 12u);
+  expect_all_exited_on_bearing(r);
+}
+
+TEST(ClosedLoop, HeadOnPairKeepsSeparation) {
+  const SimResult r = run("head_on.yaml");
+  ASSERT_EQ(r.aircraft.size(), 2u);
+  EXPECT_EQ(r.separation_losses, 0);
+  for (const AircraftResult& a : r.aircraft) {
+    EXPECT_EQ(a.separation_losses, 0) << a.id;
+    // They did meet: without avoidance they would pass within metres.
+    EXPECT_LT(a.min_distance_m, 20000.0) << a.id;
+  }
+}
+
+TEST(ClosedLoop, SameSeedSameTrajectoryWhateverTheThreadCount) {
+  const SimResult a = run("head_on.yaml", 5, 1);
+  const SimResult b = run("head_on.yaml", 5, 2);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
+    ASSERT_EQ(0, std::memcmp(&a.trajectory[i].state, &b.trajectory[i].state, sizeof(AircraftState))) << "row " << i;
+  }
+}
+
+}  // namespace
+}  // namespace tma::sim

@@ -1,0 +1,113 @@
+// Strict configuration: a misspelt key or an out-of-range value fails with a message that
+// names the file, the key and what is allowed; the committed configs all load.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+#include "adapters/config/airport_config.hpp"
+#include "adapters/config/scenario_config.hpp"
+#include "adapters/config/solver_config.hpp"
+#include "core/performance.hpp"
+
+namespace tma::config {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ConfigTest : public ::testing::Test {
+ protected:
+  fs::path dir = fs::temp_directory_path() / ("tma_config_test_" + std::to_string(::getpid()));
+  void SetUp() override { fs::create_directories(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  /// The message of the ConfigError that loading `path` throws.
+  template <class F>
+  std::string error_of(F&& load) {
+    try {
+      load();
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "no ConfigError";
+    return {};
+  }
+};
+
+TEST_F(ConfigTest, MisspeltKeyIsNamedWithItsFile) {
+  const std::string path = write("solver.yaml", "smc:\n  particels: 100\n");
+  const std::string msg = error_of([&] { load_solver_config(path); });
+  EXPECT_NE(msg.find(path), std::string::npos) << msg;
+  EXPECT_NE(msg.find("smc.particels"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("unknown key"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("particles"), std::string::npos) << msg;  // lists the known keys
+}
+
+TEST_F(ConfigTest, OutOfRangeValueNamesKeyAndRange) {
+  const std::string path = write("solver.yaml", "mpc:\n  horizon: 0\n");
+  const std::string msg = error_of([&] { load_solver_config(path); });
+  EXPECT_NE(msg.find(path), std::string::npos) << msg;
+  EXPECT_NE(msg.find("mpc.horizon"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("[1, 32]"), std::string::npos) << msg;
+}
+
+TEST_F(ConfigTest, WrongTypesAndBadChoicesAreErrors) {
+  EXPECT_NE(error_of([&] { load_solver_config(write("a.yaml", "smc: {particles: many}\n")); }).find("not an integer"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { load_solver_config(write("b.yaml", "backend: gpu\n")); }).find("auto, cpu, cuda"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { load_solver_config(write("c.yaml", "model: {weights: {departure: {bearing: 0.9}}}\n")); })
+                .find("sum to 1"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { load_solver_config(dir.string() + "/missing.yaml"); }).find("cannot open"), std::string::npos);
+  EXPECT_NE(error_of([&] { load_solver_config(write("d.yaml", "smc: [1, 2\n")); }).find("not valid YAML"),
+            std::string::npos);
+}
+
+TEST_F(ConfigTest, AirportRunwayInUseMustExist) {
+  const std::string path = write("ap.yaml",
+                                 "name: X\nrunways:\n  - {name: '09', threshold_x_m: 0, threshold_y_m: 0, "
+                                 "landing_heading_deg: 90}\narrival_runway: '27'\n");
+  const std::string msg = error_of([&] { load_airport_config(path); });
+  EXPECT_NE(msg.find("arrival_runway"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("09"), std::string::npos) << msg;
+}
+
+TEST_F(ConfigTest, ScenarioAircraftErrorsNameTheListEntry) {
+  write("ap.yaml", "name: X\nrunways:\n  - {name: '27', threshold_x_m: 0, threshold_y_m: 0, landing_heading_deg: 270}\n");
+  const std::string path = write("sc.yaml",
+                                 "name: s\nairport: ap.yaml\naircraft:\n  - {id: A, role: arrival, entry_bearing_deg: 90}\n"
+                                 "  - {id: B, role: departure, desired_bearing_deg: 400}\n");
+  auto resolve = [](const std::string&) { return 0; };
+  const PerformanceParams a320 = a320_performance();
+  auto lookup = [&](int) -> const PerformanceParams& { return a320; };
+  const std::string msg = error_of([&] { load_scenario_config(path, ModelSettings{}, resolve, lookup); });
+  EXPECT_NE(msg.find("aircraft[1].desired_bearing_deg"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("[0, 360]"), std::string::npos) << msg;
+}
+
+TEST(CommittedConfigs, AllLoad) {
+  const fs::path root = fs::path(TMA_SOURCE_DIR) / "config";
+  for (const auto& e : fs::directory_iterator(root / "solver")) {
+    EXPECT_NO_THROW(load_solver_config(e.path().string())) << e.path();
+  }
+  const PerformanceParams a320 = a320_performance();
+  auto resolve = [](const std::string&) { return 0; };
+  auto lookup = [&](int) -> const PerformanceParams& { return a320; };
+  int scenarios = 0;
+  for (const auto& e : fs::directory_iterator(root / "scenarios")) {
+    EXPECT_NO_THROW(load_scenario_config(e.path().string(), ModelSettings{}, resolve, lookup)) << e.path();
+    ++scenarios;
+  }
+  EXPECT_GE(scenarios, 6);
+}
+
+}  // namespace
+}  // namespace tma::config

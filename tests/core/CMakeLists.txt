@@ -1,0 +1,10 @@
+tma_add_test(test_core
+  SOURCES
+    test_constraints.cpp
+    test_costs.cpp
+    test_determinism.cpp
+    test_dynamics.cpp
+    test_flow_field.cpp
+    test_optimiser.cpp
+    test_resampling.cpp
+  LIBS tma_core)

@@ -1,0 +1,31 @@
+/// tma-sim: runs a scenario in closed loop (MPC controller + plant, one process, no DDS)
+/// and writes per-aircraft results (JSON), trajectories (CSV) and a summary table.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "sim_run.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tma-sim: closed-loop SMC-MPC simulation of a TMA scenario"};
+  tma::sim::SimOptions opt;
+  app.add_option("scenario", opt.scenario_path, "scenario YAML (config/scenarios/*.yaml)")->required()->check(CLI::ExistingFile);
+  app.add_option("--solver", opt.solver_path, "solver profile YAML (default: the scenario's)")->check(CLI::ExistingFile);
+  app.add_option("--openap", opt.openap_dir, "OpenAP data folder for types other than the built-in A320");
+  app.add_option("--out", opt.out_dir, "folder for results.json and trajectory.csv")->capture_default_str();
+  app.add_option("--seed", opt.seed, "optimiser seed (overrides the profile)");
+  app.add_option("--plant-seed", opt.plant_seed, "plant wind seed (overrides the scenario)");
+  app.add_option("--particles", opt.particles, "particles L (overrides the profile)")->check(CLI::Range(2, 1 << 22));
+  app.add_option("--iterations", opt.iterations, "iterations J_max (overrides the profile)")->check(CLI::Range(1, 10000));
+  app.add_option("--threads", opt.threads, "CPU worker threads, 0 = all")->check(CLI::Range(0, 1024));
+  app.add_flag("--quiet", opt.quiet, "no per-update lines");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return tma::sim::run_sim(opt, std::cout);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,138 @@
+#include "sim_run.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <iomanip>
+#include <memory>
+
+#include "adapters/config/scenario_config.hpp"
+#include "adapters/config/solver_config.hpp"
+#include "adapters/output/sim_report.hpp"
+#include "adapters/performance/performance_catalog.hpp"
+#include "core/cpu_backend.hpp"
+
+namespace tma::sim {
+
+namespace {
+
+config::SolverConfig load_solver(const SimOptions& o, const std::string& scenario_default) {
+  const std::string path = !o.solver_path.empty() ? o.solver_path : scenario_default;
+  config::SolverConfig s = path.empty() ? config::SolverConfig{} : config::load_solver_config(path);
+  if (o.seed) s.smc.seed = *o.seed;
+  if (o.particles) s.smc.particles = *o.particles;
+  if (o.iterations) s.smc.iterations = *o.iterations;
+  if (o.threads) s.smc.threads = *o.threads;
+  return s;
+}
+
+std::unique_ptr<RolloutBackend> make_backend(const config::SolverConfig& s) {
+  if (s.backend == "cuda") {
+    throw std::runtime_error("backend 'cuda' requested but this build has no CUDA backend");
+  }
+  if (s.backend == "auto") spdlog::info("backend auto: no CUDA backend in this build, using the CPU");
+  return std::make_unique<CpuBackend>(s.smc.threads);
+}
+
+/// Merges the result of one independent run into the total.
+void merge(SimResult& total, SimResult&& part) {
+  for (AircraftResult& a : part.aircraft) total.aircraft.push_back(std::move(a));
+  for (TrajectoryRow& t : part.trajectory) total.trajectory.push_back(std::move(t));
+  for (const StepLog& l : part.steps) total.steps.push_back(l);
+  total.steps_run = std::max(total.steps_run, part.steps_run);
+  total.separation_losses += part.separation_losses;
+  total.total_fuel_kg += part.total_fuel_kg;
+  total.landed += part.landed;
+  total.exited += part.exited;
+  total.failed += part.failed;
+  total.max_solve_ms = std::max(total.max_solve_ms, part.max_solve_ms);
+}
+
+}  // namespace
+
+SimResult simulate(const SimOptions& o, std::ostream* progress) {
+  performance::PerformanceCatalog types(o.openap_dir);
+  auto resolve = [&](const std::string& t) {
+    const performance::TypeResolution r = types.resolve(t);
+    if (r.surrogate) spdlog::warn("type {}: flown on a surrogate ({}): {}", t, r.model_type, r.reason);
+    return r.index;
+  };
+  auto lookup = [&](int i) -> const PerformanceParams& { return types.table().at(static_cast<std::size_t>(i)); };
+  // The scenario names its default solver profile; the profile's glide angle sets arrival
+  // entry heights, so the scenario is read again with the profile's model.
+  const config::ScenarioConfig first = config::load_scenario_config(o.scenario_path, ModelSettings{}, resolve, lookup);
+  const config::SolverConfig solver = load_solver(o, first.solver_path);
+  const config::ScenarioConfig sc = config::load_scenario_config(o.scenario_path, solver.model, resolve, lookup);
+  ModelSettings model = solver.model;
+  model.tma_radius_m = sc.airport.tma_radius_m;
+  PlantSettings plant;
+  plant.wind = sc.wind;
+  plant.seed = o.plant_seed ? *o.plant_seed : sc.plant_seed;
+  const RunwayFrame arrival_rwy = sc.airport.runway(sc.airport.arrival_runway).frame();
+
+  std::vector<Scenario> runs;
+  if (sc.independent) {
+    for (const ScenarioAircraft& a : sc.scenario.aircraft) {
+      Scenario one = sc.scenario;
+      one.name = sc.scenario.name + "/" + a.id;
+      one.aircraft = {a};
+      runs.push_back(one);
+    }
+  } else {
+    runs.push_back(sc.scenario);
+  }
+  SimResult total;
+  double solve_sum = 0;
+  std::size_t solve_count = 0;
+  for (const Scenario& run : runs) {
+    MpcController controller(model, solver.smc, types.table(), arrival_rwy, sc.wind, make_backend(solver));
+    auto on_step = [&](const StepLog& l) {
+      if (progress == nullptr) return;
+      *progress << run.name << " step " << std::setw(4) << l.step << "  active " << std::setw(2) << l.active
+                << "  iterations " << std::setw(3) << l.iterations << "  solve " << std::fixed << std::setprecision(1)
+                << std::setw(8) << l.solve_ms << " ms  infeasible " << l.infeasible << "  losses "
+                << l.separation_losses << "\n";
+    };
+    SimResult r = run_closed_loop(sc.airport, run, controller, types.table(), plant, on_step);
+    solve_sum += r.mean_solve_ms * static_cast<double>(r.steps.size());
+    solve_count += r.steps.size();
+    merge(total, std::move(r));
+  }
+  total.mean_solve_ms = solve_count == 0 ? 0.0 : solve_sum / static_cast<double>(solve_count);
+  return total;
+}
+
+int run_sim(const SimOptions& o, std::ostream& out) {
+  performance::PerformanceCatalog types(o.openap_dir);
+  auto resolve = [&](const std::string& t) {
+    const performance::TypeResolution r = types.resolve(t);
+    if (r.surrogate) spdlog::warn("type {}: flown on a surrogate ({}): {}", t, r.model_type, r.reason);
+    return r.index;
+  };
+  auto lookup = [&](int i) -> const PerformanceParams& { return types.table().at(static_cast<std::size_t>(i)); };
+  const config::ScenarioConfig sc = config::load_scenario_config(o.scenario_path, ModelSettings{}, resolve, lookup);
+  const config::SolverConfig solver = load_solver(o, sc.solver_path);
+
+  const SimResult r = simulate(o, o.quiet ? nullptr : &out);
+  output::RunInfo info;
+  info.scenario = sc.scenario.name;
+  info.airport = sc.airport.name;
+  info.solver = solver.name;
+  info.backend = "cpu";
+  info.particles = solver.smc.particles;
+  info.iterations = solver.smc.iterations;
+  info.seed = solver.smc.seed;
+  info.dt_s = solver.model.dt_s;
+  if (o.write_files) {
+    std::filesystem::create_directories(o.out_dir);
+    const std::string json = (std::filesystem::path(o.out_dir) / "results.json").string();
+    const std::string csv = (std::filesystem::path(o.out_dir) / "trajectory.csv").string();
+    output::write_results_json(json, info, r);
+    output::write_trajectory_csv(csv, r);
+    out << "wrote " << json << " and " << csv << "\n";
+  }
+  output::print_summary(out, info, r);
+  return (r.failed == 0 && r.separation_losses == 0) ? 0 : 1;
+}
+
+} // namespace tma::sim

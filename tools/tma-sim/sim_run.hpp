@@ -1,0 +1,36 @@
+#pragma once
+/// @file sim_run.hpp
+/// @brief What tma-sim does, callable from tests: load configs, build the controller and
+/// plant, run, write outputs.
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "core/closed_loop.hpp"
+
+namespace tma::sim {
+
+struct SimOptions {
+  std::string scenario_path;
+  std::string solver_path;   ///< empty: the scenario's default profile
+  std::string openap_dir;    ///< empty: built-in A320 only
+  std::string out_dir = "out";
+  std::optional<std::uint64_t> seed;
+  std::optional<std::uint64_t> plant_seed;
+  std::optional<int> particles;
+  std::optional<int> iterations;
+  std::optional<int> threads;
+  bool quiet = false;
+  bool write_files = true;
+};
+
+/// Runs the scenario (each aircraft alone when the scenario says `independent`) and
+/// returns the merged result.
+SimResult simulate(const SimOptions& options, std::ostream* progress);
+
+/// simulate() plus the output files and the summary table; returns the process exit code
+/// (0 when every aircraft landed or exited with no separation loss, 1 otherwise).
+int run_sim(const SimOptions& options, std::ostream& out);
+
+} // namespace tma::sim
