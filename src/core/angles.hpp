@@ -10,6 +10,11 @@ namespace tma {
 
 /// Wraps an angle in radians to [-pi, pi].
 TMA_HD inline real wrap_pi(real a) {
+  // Differences of wrapped angles are within one turn: one add is enough and far cheaper
+  // than fmod in the rollout loop; anything else (or NaN) takes the general path.
+  if (a >= -kPi && a <= kPi) return a;
+  if (a > kPi && a <= 3.0f * kPi) return a - kTwoPi;
+  if (a < -kPi && a >= -3.0f * kPi) return a + kTwoPi;
   a = std::fmod(a + kPi, kTwoPi);
   if (a < 0.0f) a += kTwoPi;
   return a - kPi;

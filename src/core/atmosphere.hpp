@@ -31,12 +31,31 @@ TMA_HD inline real speed_of_sound(real h_m) {
   return std::sqrt(kGammaAir * kRGas * isa_temperature(h_m));
 }
 
+/// The ISA at one height, computed once per state: the drag, both thrust limits and the
+/// airspeed conversion all read it (each transcendental call costs in the rollout loop).
+struct Air {
+  real temperature_k;
+  real density;
+  real pressure_pa;
+  real sound_mps;
+};
+
+TMA_HD inline Air isa_air(real h_m) {
+  Air a;
+  a.temperature_k = isa_temperature(h_m);
+  a.density = isa_density(h_m);
+  a.pressure_pa = a.density * kRGas * a.temperature_k;
+  a.sound_mps = std::sqrt(kGammaAir * kRGas * a.temperature_k);
+  return a;
+}
+
 /// Calibrated airspeed from true airspeed (compressible flow, as OpenAP's aero.tas2cas).
-TMA_HD inline real tas_to_cas(real tas_mps, real h_m) {
-  const real p = isa_pressure(h_m);
-  const real rho = isa_density(h_m);
-  const real qdyn = p * (std::pow(1.0f + rho * tas_mps * tas_mps / (7.0f * p), 3.5f) - 1.0f);
+TMA_HD inline real tas_to_cas(real tas_mps, const Air& air) {
+  const real p = air.pressure_pa;
+  const real qdyn = p * (std::pow(1.0f + air.density * tas_mps * tas_mps / (7.0f * p), 3.5f) - 1.0f);
   return std::sqrt(7.0f * kP0 / kRho0 * (std::pow(qdyn / kP0 + 1.0f, 1.0f / 3.5f) - 1.0f));
 }
+
+TMA_HD inline real tas_to_cas(real tas_mps, real h_m) { return tas_to_cas(tas_mps, isa_air(h_m)); }
 
 } // namespace tma

@@ -40,9 +40,10 @@ struct StepResult {
 TMA_HD inline StepResult step_dynamics(const PerformanceParams& p, AeroConfig cfg,
                                        const AircraftState& s, const Control& c, Wind w,
                                        real dt_s) {
-  const ThrustLimits lim = thrust_limits(p, s.tas_mps, s.z_m);
+  const Air air = isa_air(s.z_m);
+  const ThrustLimits lim = thrust_limits(p, s.tas_mps, s.z_m, air);
   const real thrust = thrust_from_throttle(lim, c.throttle);
-  const real drag = drag_n(p, cfg, s.mass_kg, s.tas_mps, s.z_m, c.climb_rad, c.bank_rad);
+  const real drag = drag_n(p, cfg, s.mass_kg, s.tas_mps, air, c.climb_rad, c.bank_rad);
   const real cos_g = std::cos(c.climb_rad);
   const real sin_g = std::sin(c.climb_rad);
   const real v = s.tas_mps > 1.0f ? s.tas_mps : 1.0f;

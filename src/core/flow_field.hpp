@@ -25,6 +25,8 @@ namespace tma {
 struct FlowSample {
   real heading;      ///< chi_hat in the runway frame
   real distance_m;   ///< s, along the field line to the threshold (SPEC E5)
+  real direct_m;     ///< d, straight-line distance to the threshold
+  real theta;        ///< atan2(y, x) in the runway frame
 };
 
 /// Evaluates the field at p (runway frame). `max_radius_m` <= 0 means pure SPEC E4.
@@ -41,7 +43,7 @@ TMA_HD inline FlowSample flow_sample(RunwayPoint p, real max_radius_m) {
       const real sn = std::sin(at);
       s = d * at / (sn > 1e-3f ? sn : 1e-3f);
     }
-    return {wrap_pi(2.0f * theta + kPi), s};
+    return {wrap_pi(2.0f * theta + kPi), s, d, theta};
   }
   // Outside the limit circle on the aircraft's side (the +y side on the axis itself):
   // clockwise around (0, +R) for y >= 0, counter-clockwise around (0, -R) for y < 0.
@@ -62,7 +64,17 @@ TMA_HD inline FlowSample flow_sample(RunwayPoint p, real max_radius_m) {
   real sweep = side * (a_t - a_o);
   sweep = std::fmod(sweep, kTwoPi);
   if (sweep < 0.0f) sweep += kTwoPi;
-  return {wrap_pi(heading), tangent_len + r * sweep};
+  return {wrap_pi(heading), tangent_len + r * sweep, d, theta};
+}
+
+/// Flow-field heading in the local frame from a sample.
+TMA_HD inline real flow_heading_local(const RunwayFrame& f, const FlowSample& s) {
+  return wrap_pi(s.heading + f.axis_chi_rad);
+}
+
+/// The sample at a local-frame position.
+TMA_HD inline FlowSample flow_sample_at(const RunwayFrame& f, real max_radius_m, real x_m, real y_m) {
+  return flow_sample(to_runway_frame(f, x_m, y_m), max_radius_m);
 }
 
 /// Flow-field heading in the local frame.

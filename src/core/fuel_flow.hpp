@@ -15,11 +15,11 @@ TMA_HD inline real soft_clamp_thrust_ratio(real r) {
   constexpr real kLo = 0.03f;
   constexpr real kHi = 1.2f;
   constexpr real kWidth = 0.01f;  // softness of the corners
-  // softplus-based lower bound, then upper bound
-  const real lo = kLo + kWidth * std::log1p(std::exp((r - kLo) / kWidth));
-  const real r1 = (r - kLo) / kWidth > 30.0f ? r : lo;
-  const real hi = kHi - kWidth * std::log1p(std::exp((kHi - r1) / kWidth));
-  return (kHi - r1) / kWidth > 30.0f ? r1 : hi;
+  // Softplus corners: lo + w ln(1 + e^((r - lo) / w)), then the mirror image at the top.
+  // Far from a corner (30 widths) the softplus equals the identity to float precision.
+  if ((r - kLo) / kWidth < 30.0f) r = kLo + kWidth * std::log1p(std::exp((r - kLo) / kWidth));
+  if ((kHi - r) / kWidth < 30.0f) r = kHi - kWidth * std::log1p(std::exp((kHi - r) / kWidth));
+  return r;
 }
 
 /// Total fuel flow (kg/s, all engines) when the engines deliver thrust_n in total.

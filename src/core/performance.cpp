@@ -18,6 +18,10 @@ void finalise_performance(PerformanceParams& p) {
   p.k_approach = 1.0f / (1.0f / p.k + kPi * aspect_ratio * delta_e);
   // Bartel & Young reference: CAS at cruise Mach and altitude, pressure at cruise altitude.
   p.p_cruise_pa = isa_pressure(p.cruise_alt_m);
+  const real bpr = p.bypass_ratio;
+  const real g0 = 0.0606f * bpr + 0.6337f;
+  p.takeoff_mach_coef = 0.377f * (1.0f + bpr) / std::sqrt((1.0f + 0.82f * bpr) * g0);
+  p.takeoff_mach2_coef = 0.23f + 0.19f * std::sqrt(bpr);
   p.vcas_ref_mps = tas_to_cas(p.cruise_mach * speed_of_sound(p.cruise_alt_m), p.cruise_alt_m);
 }
 

@@ -38,6 +38,8 @@ struct PerformanceParams {
   real k_approach = 0;   ///< induced-drag factor with flaps at the approach setting
   real vcas_ref_mps = 0; ///< CAS at cruise Mach and altitude (thrust model reference)
   real p_cruise_pa = 0;  ///< ISA pressure at cruise altitude
+  real takeoff_mach_coef = 0;   ///< 0.377 (1 + bpr) / sqrt((1 + 0.82 bpr) G0), take-off thrust
+  real takeoff_mach2_coef = 0;  ///< 0.23 + 0.19 sqrt(bpr), take-off thrust
   bool surrogate = false; ///< performance borrowed from another type (SPEC "Unknown types")
 };
 

@@ -41,24 +41,27 @@ struct RolloutRecord {
   CostBreakdown* costs = nullptr;       ///< [n_aircraft]
 };
 
-/// Adds the per-step terms of one aircraft at predicted step j (1-based).
-TMA_HD inline void accumulate_step_terms(const ProblemView& pv, const AircraftTask& t,
+/// Adds the per-step terms of one aircraft at predicted step j (1-based). The arrival
+/// terms and the landing check share one flow-field sample; returns whether an arrival is
+/// inside the landing envelope.
+TMA_HD inline bool accumulate_step_terms(const ProblemView& pv, const AircraftTask& t,
                                          const AircraftState& s, int j, TermSums& sums) {
   const ModelSettings& m = pv.model;
   if (t.role == Role::Arrival) {
-    sums.a += arrival_heading_score(pv.arrival_runway, m.flow.max_radius_m, s.x_m, s.y_m, s.chi_rad);
-    sums.b += descent_angle_score(pv.arrival_runway, m.flow.max_radius_m, s.x_m, s.y_m, s.z_m,
-                                  m.landing.glide_rad, m.scales.descent_rad);
+    const FlowSample flow = flow_sample_at(pv.arrival_runway, m.flow.max_radius_m, s.x_m, s.y_m);
+    sums.a += arrival_heading_score(pv.arrival_runway, flow, s.chi_rad);
+    sums.b += descent_angle_score(flow, s.z_m, m.landing.glide_rad, m.scales.descent_rad);
     if (m.arrival_weights.speed > 0.0f) {
-      sums.c += approach_speed_score(m.approach_speed, pv.arrival_runway, m.flow.max_radius_m, m.landing.radius_m,
-                                     s.x_m, s.y_m, s.tas_mps, m.scales.speed_mps);
+      sums.c += approach_speed_score(m.approach_speed, m.landing.radius_m, flow.distance_m, s.tas_mps,
+                                     m.scales.speed_mps);
     }
-  } else {
-    sums.a += departure_bearing_score(s.x_m, s.y_m, t.desired_bearing_rad);
-    sums.b += departure_altitude_score(s.z_m, t.initial.z_m, t.target_alt_m, j, t.climb_reach_m,
-                                       t.descent_reach_m);
-    sums.c += speed_score(s.tas_mps, t.target_tas_mps, m.scales.speed_mps);
+    return in_landing_envelope(m.landing, pv.arrival_runway, flow, s);
   }
+  sums.a += departure_bearing_score(s.x_m, s.y_m, t.desired_bearing_rad);
+  sums.b += departure_altitude_score(s.z_m, t.initial.z_m, t.target_alt_m, j, t.climb_reach_m,
+                                     t.descent_reach_m);
+  sums.c += speed_score(s.tas_mps, t.target_tas_mps, m.scales.speed_mps);
+  return false;
 }
 
 /// Runs one sample. `controls` holds n_aircraft * H controls, aircraft-major. `rng` drives
@@ -103,11 +106,8 @@ TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls
       sums[i].burn_kg += r.fuel_kg;
       out[i].violations |= check_control_envelope(pv.model.envelope, c);
       out[i].violations |= check_state_envelope(pv.model.envelope, s[i], perf.oew_kg);
-      accumulate_step_terms(pv, t, s[i], k + 1, sums[i]);
-      if (t.role == Role::Arrival && out[i].landed_step == 0 &&
-          in_landing_envelope(pv.model.landing, pv.arrival_runway, pv.model.flow.max_radius_m, s[i])) {
-        out[i].landed_step = k + 1;
-      }
+      const bool in_envelope = accumulate_step_terms(pv, t, s[i], k + 1, sums[i]);
+      if (in_envelope && out[i].landed_step == 0) out[i].landed_step = k + 1;
       if (record.trajectory != nullptr) record.trajectory[i * h + k] = s[i];
     }
     // Binary constraints among aircraft still flying at this step (report eq. avoidance):

@@ -22,9 +22,10 @@ TMA_HD inline real approach_speed_nominal_mps(const ApproachSpeedProfile& p, rea
   return p.gate_tas_mps + t * (p.entry_tas_mps - p.gate_tas_mps);
 }
 
-TMA_HD inline real approach_speed_score(const ApproachSpeedProfile& p, const RunwayFrame& f, real flow_max_radius_m,
-                                        real gate_radius_m, real x_m, real y_m, real tas_mps, real scale_mps) {
-  const real s = flow_distance_to_go_m(to_runway_frame(f, x_m, y_m), flow_max_radius_m);
+/// @param s_m distance to go along the flow field (FlowSample::distance_m)
+TMA_HD inline real approach_speed_score(const ApproachSpeedProfile& p, real gate_radius_m, real s_m, real tas_mps,
+                                        real scale_mps) {
+  const real s = s_m;
   const real j = 1.0f - std::fabs(tas_mps - approach_speed_nominal_mps(p, gate_radius_m, s)) / scale_mps;
   return j < 0.0f ? 0.0f : j;  // beyond the scale every speed is equally bad
 }
