@@ -1,10 +1,11 @@
 # A CPU profile: the report's algorithm and schedule with fewer particles and iterations,
-# so the mixed scenario runs in a few minutes on 2 cores.
+# so the mixed scenario runs in a few minutes on 2 cores (the report's L = 10,240 and
+# J_max = 100 take about 30 minutes per 10-aircraft update on such a CPU).
 name: cpu
 backend: cpu
 smc:
-  particles: 512
-  iterations: 30
+  particles: 320
+  iterations: 24
   seed: 1
   schedule: {base: 3, scale: 5, rate: 0.05}
   perturbation: {throttle: 0.05, bank_deg: 2, climb_deg: 0.5}

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# The whole test suite: install dependencies, build, run every test; then the core and
+# config tests again under AddressSanitizer and UndefinedBehaviorSanitizer.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+bash scripts/build.sh build
+ctest --test-dir build --output-on-failure --timeout 1200
+bash scripts/build.sh build-asan -DTMA_SANITIZE=ON -DTMA_BUILD_TOOLS=OFF -DTMA_DDS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
+ctest --test-dir build-asan --output-on-failure -R "^(Atmosphere|Dynamics|FlowField|Envelope|Separation|LandingEnvelope|Resampling|Random|SmcOptimiser|Determinism|DepartureBearing|Fuel|DepartureAltitude|Speed|ArrivalHeading|DescentAngle|Objective|CostTerms|ConfigTest|Wind)"
