@@ -11,7 +11,18 @@ endif()
 
 option(TMA_BUILD_TESTS "Build the test suite" ON)
 option(TMA_BUILD_TOOLS "Build the command-line tools" ON)
-option(TMA_DDS "Build the DDS adapters, service and tools (needs Fast DDS)" OFF)
+# DDS (adapters/dds, the service, tma-advisord, tma-plant and their tests) is on by default
+# where Fast DDS and fastddsgen are installed, off elsewhere (the GPU machine has neither).
+find_package(fastrtps QUIET)
+find_package(fastcdr QUIET)
+find_program(TMA_FASTDDSGEN fastddsgen)
+if(fastrtps_FOUND AND fastcdr_FOUND AND TMA_FASTDDSGEN)
+  set(TMA_DDS_DEFAULT ON)
+else()
+  set(TMA_DDS_DEFAULT OFF)
+endif()
+option(TMA_DDS "Build the DDS adapters, service and tools (needs Fast DDS)" ${TMA_DDS_DEFAULT})
+option(TMA_GPU_ONLY "Build only what the GPU machine runs: core, CUDA backend, config, tma-bench, core and GPU tests" OFF)
 option(TMA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Warnings are errors on every target of ours (STYLE 12).
@@ -26,8 +37,34 @@ set(TMA_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Folder 
 
 find_package(Threads REQUIRED)
 
+# The CUDA backend is optional: built when a CUDA compiler is found (no GPU needed to build).
+option(TMA_CUDA "Build the CUDA backend when a CUDA compiler is found" ON)
+set(TMA_HAVE_CUDA OFF)
+if(TMA_CUDA)
+  if(NOT CMAKE_CUDA_COMPILER AND EXISTS /usr/local/cuda/bin/nvcc)
+    set(CMAKE_CUDA_COMPILER /usr/local/cuda/bin/nvcc)
+  endif()
+  include(CheckLanguage)
+  check_language(CUDA)
+  if(CMAKE_CUDA_COMPILER)
+    if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+      set(CMAKE_CUDA_ARCHITECTURES 90)  # Hopper (H100, H200); "native" fails without a GPU
+    endif()
+    enable_language(CUDA)
+    set(CMAKE_CUDA_STANDARD 17)
+    set(CMAKE_CUDA_STANDARD_REQUIRED ON)
+    find_package(CUDAToolkit REQUIRED)
+    set(TMA_HAVE_CUDA ON)
+  endif()
+endif()
+message(STATUS "tma-advisor: CUDA backend ${TMA_HAVE_CUDA}")
+
 add_subdirectory(src/core)
+add_subdirectory(src/gpu)
 add_subdirectory(src/adapters)
+if(TMA_DDS AND EXISTS ${CMAKE_SOURCE_DIR}/src/service/CMakeLists.txt)
+  add_subdirectory(src/service)
+endif()
 if(TMA_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

@@ -1,6 +1,10 @@
 # One folder per command-line tool.
 file(GLOB tool_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${tool_dirs})
+  get_filename_component(tool ${dir} NAME)
+  if(TMA_GPU_ONLY AND NOT tool STREQUAL "tma-bench")
+    continue()
+  endif()
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

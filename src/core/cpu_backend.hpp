@@ -25,6 +25,12 @@ class CpuBackend final : public RolloutBackend {
   /// Per-(particle, aircraft) log-weights of the last evaluation, particle-major (for tests).
   const std::vector<double>& log_weights() const { return log_w_; }
   const std::vector<Control>& controls() const { return controls_; }
+  /// Replaces every particle's controls (equivalence tests feed both backends the same).
+  BackendStatus set_controls(const std::vector<Control>& controls) {
+    if (controls.size() != controls_.size()) return BackendStatus::failure("set_controls: size mismatch");
+    controls_ = controls;
+    return BackendStatus::success();
+  }
 
  private:
   std::size_t stride() const { return static_cast<std::size_t>(n_) * static_cast<std::size_t>(h_); }

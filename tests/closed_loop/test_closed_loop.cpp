@@ -2,6 +2,7 @@
 // TMA and on Gatwick's runway, a head-on pair keeps separation, and runs reproduce.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -79,6 +80,28 @@ TEST(ClosedLoop, SameSeedSameTrajectoryWhateverTheThreadCount) {
   for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
     ASSERT_EQ(0, std::memcmp(&a.trajectory[i].state, &b.trajectory[i].state, sizeof(AircraftState))) << "row " << i;
   }
+}
+
+// The committed mixed scenario (10 arrivals, 10 departures over 100 steps): every aircraft
+// lands or exits with no separation loss in the plant on at least 9 of 10 seeds (optimiser
+// and plant wind seeds both vary).
+TEST(ClosedLoop, MixedScenarioLandsAndExitsEveryAircraftOnNineOfTenSeeds) {
+  int successes = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    SimOptions o;
+    o.scenario_path = config_path("scenarios/mixed.yaml");
+    o.solver_path = config_path("solver/test.yaml");
+    o.seed = seed;
+    o.plant_seed = 100 + seed;
+    o.write_files = false;
+    const SimResult r = simulate(o, nullptr);
+    const bool ok = r.landed == 10 && r.exited == 10 && r.failed == 0 && r.separation_losses == 0;
+    successes += ok;
+    std::printf("seed %llu: %d landed, %d exited, %d failed, %d separation losses, fuel %.0f kg, %d steps\n",
+                static_cast<unsigned long long>(seed), r.landed, r.exited, r.failed, r.separation_losses,
+                r.total_fuel_kg, r.steps_run);
+  }
+  EXPECT_GE(successes, 9);
 }
 
 }  // namespace

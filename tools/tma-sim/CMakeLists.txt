@@ -4,7 +4,7 @@ find_package(spdlog REQUIRED)
 add_library(tma_sim_run STATIC sim_run.cpp)
 target_include_directories(tma_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(tma_sim_run PRIVATE ${TMA_WARNINGS})
-target_link_libraries(tma_sim_run PUBLIC tma_core tma_adapters_config tma_adapters_output tma_adapters_performance spdlog::spdlog)
+target_link_libraries(tma_sim_run PUBLIC tma_core tma_adapters_config tma_adapters_output tma_adapters_performance tma_backends spdlog::spdlog)
 
 add_executable(tma-sim main.cpp)
 target_compile_options(tma-sim PRIVATE ${TMA_WARNINGS})

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   app.add_option("--particles", opt.particles, "particles L (overrides the profile)")->check(CLI::Range(2, 1 << 22));
   app.add_option("--iterations", opt.iterations, "iterations J_max (overrides the profile)")->check(CLI::Range(1, 10000));
   app.add_option("--threads", opt.threads, "CPU worker threads, 0 = all")->check(CLI::Range(0, 1024));
+  app.add_option("--backend", opt.backend, "auto | cpu | cuda (overrides the profile)")
+      ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
   app.add_flag("--quiet", opt.quiet, "no per-update lines");
   CLI11_PARSE(app, argc, argv);
   try {

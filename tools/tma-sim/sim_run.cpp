@@ -10,7 +10,7 @@
 #include "adapters/config/solver_config.hpp"
 #include "adapters/output/sim_report.hpp"
 #include "adapters/performance/performance_catalog.hpp"
-#include "core/cpu_backend.hpp"
+#include "gpu/backend_factory.hpp"
 
 namespace tma::sim {
 
@@ -23,15 +23,22 @@ config::SolverConfig load_solver(const SimOptions& o, const std::string& scenari
   if (o.particles) s.smc.particles = *o.particles;
   if (o.iterations) s.smc.iterations = *o.iterations;
   if (o.threads) s.smc.threads = *o.threads;
+  if (o.backend) s.backend = *o.backend;
   return s;
 }
 
-std::unique_ptr<RolloutBackend> make_backend(const config::SolverConfig& s) {
-  if (s.backend == "cuda") {
-    throw std::runtime_error("backend 'cuda' requested but this build has no CUDA backend");
+std::unique_ptr<RolloutBackend> make_backend(const config::SolverConfig& s, std::string* chosen) {
+  BackendRequest req;
+  req.kind = s.backend;
+  req.cuda_device = s.cuda_device;
+  req.cpu_threads = s.smc.threads;
+  BackendChoice c = tma::make_backend(req);
+  if (!c.backend) throw std::runtime_error(c.reason);
+  if (chosen != nullptr) {
+    if (*chosen != c.name) spdlog::info("backend {}: {}", c.name, c.reason);
+    *chosen = c.name;
   }
-  if (s.backend == "auto") spdlog::info("backend auto: no CUDA backend in this build, using the CPU");
-  return std::make_unique<CpuBackend>(s.smc.threads);
+  return std::move(c.backend);
 }
 
 /// Merges the result of one independent run into the total.
@@ -50,7 +57,7 @@ void merge(SimResult& total, SimResult&& part) {
 
 }  // namespace
 
-SimResult simulate(const SimOptions& o, std::ostream* progress) {
+SimResult simulate(const SimOptions& o, std::ostream* progress, std::string* backend_name) {
   performance::PerformanceCatalog types(o.openap_dir);
   auto resolve = [&](const std::string& t) {
     const performance::TypeResolution r = types.resolve(t);
@@ -85,7 +92,7 @@ SimResult simulate(const SimOptions& o, std::ostream* progress) {
   double solve_sum = 0;
   std::size_t solve_count = 0;
   for (const Scenario& run : runs) {
-    MpcController controller(model, solver.smc, types.table(), arrival_rwy, sc.wind, make_backend(solver));
+    MpcController controller(model, solver.smc, types.table(), arrival_rwy, sc.wind, make_backend(solver, backend_name));
     auto on_step = [&](const StepLog& l) {
       if (progress == nullptr) return;
       *progress << run.name << " step " << std::setw(4) << l.step << "  active " << std::setw(2) << l.active
@@ -113,12 +120,13 @@ int run_sim(const SimOptions& o, std::ostream& out) {
   const config::ScenarioConfig sc = config::load_scenario_config(o.scenario_path, ModelSettings{}, resolve, lookup);
   const config::SolverConfig solver = load_solver(o, sc.solver_path);
 
-  const SimResult r = simulate(o, o.quiet ? nullptr : &out);
+  std::string backend;
+  const SimResult r = simulate(o, o.quiet ? nullptr : &out, &backend);
   output::RunInfo info;
   info.scenario = sc.scenario.name;
   info.airport = sc.airport.name;
   info.solver = solver.name;
-  info.backend = "cpu";
+  info.backend = backend;
   info.particles = solver.smc.particles;
   info.iterations = solver.smc.iterations;
   info.seed = solver.smc.seed;

@@ -21,13 +21,14 @@ struct SimOptions {
   std::optional<int> particles;
   std::optional<int> iterations;
   std::optional<int> threads;
+  std::optional<std::string> backend;  ///< auto | cpu | cuda (overrides the profile)
   bool quiet = false;
   bool write_files = true;
 };
 
 /// Runs the scenario (each aircraft alone when the scenario says `independent`) and
-/// returns the merged result.
-SimResult simulate(const SimOptions& options, std::ostream* progress);
+/// returns the merged result; `backend_name` (optional) receives the backend used.
+SimResult simulate(const SimOptions& options, std::ostream* progress, std::string* backend_name = nullptr);
 
 /// simulate() plus the output files and the summary table; returns the process exit code
 /// (0 when every aircraft landed or exited with no separation loss, 1 otherwise).

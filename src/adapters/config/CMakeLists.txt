@@ -8,4 +8,9 @@ add_library(tma_adapters_config STATIC
 )
 target_include_directories(tma_adapters_config PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(tma_adapters_config PRIVATE ${TMA_WARNINGS})
-target_link_libraries(tma_adapters_config PUBLIC tma_core yaml-cpp)
+# yaml-cpp 0.7 (Debian 12) exports `yaml-cpp`, 0.8 (the GPU machine) `yaml-cpp::yaml-cpp`.
+if(TARGET yaml-cpp::yaml-cpp)
+  target_link_libraries(tma_adapters_config PUBLIC tma_core yaml-cpp::yaml-cpp)
+else()
+  target_link_libraries(tma_adapters_config PUBLIC tma_core yaml-cpp)
+endif()

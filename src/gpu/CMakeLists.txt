@@ -1,0 +1,17 @@
+# Backend selection is host code, built always; the CUDA backend only when a CUDA compiler
+# was found (top-level check_language).
+add_library(tma_backends STATIC backend_factory.cpp)
+target_include_directories(tma_backends PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_compile_options(tma_backends PRIVATE ${TMA_WARNINGS})
+target_link_libraries(tma_backends PUBLIC tma_core)
+
+if(TMA_HAVE_CUDA)
+  add_library(tma_gpu STATIC cuda_backend.cu)
+  target_include_directories(tma_gpu PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  # Warnings are errors on the device side too (STYLE 12).
+  target_compile_options(tma_gpu PRIVATE
+    $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -Werror=all-warnings -Xcompiler=-Wall,-Wextra,-Werror -lineinfo>)
+  target_link_libraries(tma_gpu PUBLIC tma_core CUDA::cudart_static)
+  target_compile_definitions(tma_backends PUBLIC TMA_HAVE_CUDA=1)
+  target_link_libraries(tma_backends PUBLIC tma_gpu)
+endif()

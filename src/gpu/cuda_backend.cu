@@ -1,0 +1,433 @@
+#include "cuda_backend.hpp"
+
+#include <cuda_runtime.h>
+
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
+
+#include "core/rollout.hpp"
+#include "core/smc_kernels.hpp"
+#include "cuda_check.hpp"
+
+namespace tma::gpu {
+
+namespace {
+
+constexpr int kWarp = 32;
+constexpr int kScanThreads = 1024;
+/// Floor of J_T before the log, as on the CPU.
+constexpr double kMinScore = 1e-30;
+
+/// A typed device array that frees itself.
+template <class T>
+class DeviceArray {
+ public:
+  DeviceArray() = default;
+  ~DeviceArray() { release(); }
+  DeviceArray(const DeviceArray&) = delete;
+  DeviceArray& operator=(const DeviceArray&) = delete;
+  cudaError_t resize(std::size_t n) {
+    if (n <= capacity_) {
+      size_ = n;
+      return cudaSuccess;
+    }
+    release();
+    const cudaError_t e = cudaMalloc(reinterpret_cast<void**>(&ptr_), n * sizeof(T));
+    if (e == cudaSuccess) capacity_ = size_ = n;
+    return e;
+  }
+  T* get() const { return ptr_; }
+  std::size_t size() const { return size_; }
+  void swap(DeviceArray& o) {
+    std::swap(ptr_, o.ptr_);
+    std::swap(size_, o.size_);
+    std::swap(capacity_, o.capacity_);
+  }
+
+ private:
+  void release() {
+    if (ptr_ != nullptr) cudaFree(ptr_);
+    ptr_ = nullptr;
+    capacity_ = size_ = 0;
+  }
+  T* ptr_ = nullptr;
+  std::size_t size_ = 0, capacity_ = 0;
+};
+
+/// Algorithm 1 line "initial": uniform controls; warm-start particles take the previous
+/// plan (exactly in particle 0, perturbed after). Same stream use as the CPU backend.
+__global__ void init_controls_kernel(ProblemView pv, int particles, int warm_particles, std::uint64_t seed,
+                                     std::uint32_t update, PerturbationSigma sigma, const Control* warm,
+                                     const unsigned char* warm_mask, Control* controls) {
+  const int l = blockIdx.x * blockDim.x + threadIdx.x;
+  if (l >= particles) return;
+  const int n = pv.n_aircraft, h = pv.model.horizon;
+  RngStream rng(seed, RngPurpose::InitialControls, update, 0, static_cast<std::uint32_t>(l), 0);
+  Control* c = controls + static_cast<std::size_t>(l) * n * h;
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < h; ++k) {
+      const int idx = i * h + k;
+      const Control uniform = uniform_control(pv.model.envelope, rng);
+      if (l < warm_particles && warm_mask[i] != 0) {
+        c[idx] = l == 0 ? warm[idx] : perturb_control(pv.model.envelope, sigma, warm[idx], rng);
+      } else {
+        c[idx] = uniform;
+      }
+    }
+  }
+}
+
+/// Algorithm 1 inner loop, one warp per particle: the lanes share the particle's
+/// SampleSchedule(J) samples, each accumulating per-aircraft log J_T; a failure anywhere
+/// makes that aircraft's weight zero (-inf). Log-weights are reduced with shuffles.
+__global__ void evaluate_kernel(ProblemView pv, const Control* controls, int particles, std::uint64_t seed,
+                                std::uint32_t update, int iteration, int samples, double* log_w) {
+  const int warp = (blockIdx.x * blockDim.x + threadIdx.x) / kWarp;
+  const int lane = threadIdx.x % kWarp;
+  if (warp >= particles) return;
+  const int n = pv.n_aircraft, h = pv.model.horizon;
+  const Control* c = controls + static_cast<std::size_t>(warp) * n * h;
+  double lw[kMaxAircraft];
+  for (int i = 0; i < n; ++i) lw[i] = 0.0;
+  RolloutAircraft out[kMaxAircraft];
+  for (int s = lane; s < samples; s += kWarp) {
+    RngStream rng(seed, RngPurpose::Disturbance, update, static_cast<std::uint32_t>(iteration),
+                  static_cast<std::uint32_t>(warp), static_cast<std::uint32_t>(s));
+    rollout_sample(pv, c, &rng, out);
+    for (int i = 0; i < n; ++i) {
+      if (out[i].violations != 0) lw[i] = -INFINITY;
+      else lw[i] += log(fmax(static_cast<double>(out[i].total), kMinScore));
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    double v = lw[i];
+    for (int offset = kWarp / 2; offset > 0; offset /= 2) v += __shfl_down_sync(0xffffffffu, v, offset);
+    if (lane == 0) log_w[static_cast<std::size_t>(warp) * n + i] = v;
+  }
+}
+
+/// Per-particle selection key: fewest failed aircraft first, then the largest product of
+/// weights (sum of logs). Sums are above -1e8 (745 samples x 64 aircraft x log 1e-30), so
+/// one double orders both.
+__device__ double particle_key(const double* lw, int n) {
+  int failed = 0;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (lw[i] == -INFINITY) ++failed;
+    else sum += lw[i];
+  }
+  return -1e8 * failed + sum;
+}
+
+/// One block finds the best particle (ties to the lowest index, as on the CPU).
+__global__ void best_particle_kernel(const double* log_w, int particles, int n, int* best_index) {
+  __shared__ double keys[kScanThreads];
+  __shared__ int idx[kScanThreads];
+  double k_best = -DBL_MAX;
+  int i_best = particles;
+  for (int l = threadIdx.x; l < particles; l += blockDim.x) {
+    const double k = particle_key(log_w + static_cast<std::size_t>(l) * n, n);
+    if (k > k_best || (k == k_best && l < i_best)) {
+      k_best = k;
+      i_best = l;
+    }
+  }
+  keys[threadIdx.x] = k_best;
+  idx[threadIdx.x] = i_best;
+  __syncthreads();
+  for (int stride = blockDim.x / 2; stride > 0; stride /= 2) {
+    if (threadIdx.x < stride) {
+      const double ko = keys[threadIdx.x + stride];
+      const int io = idx[threadIdx.x + stride];
+      if (ko > keys[threadIdx.x] || (ko == keys[threadIdx.x] && io < idx[threadIdx.x])) {
+        keys[threadIdx.x] = ko;
+        idx[threadIdx.x] = io;
+      }
+    }
+    __syncthreads();
+  }
+  if (threadIdx.x == 0) *best_index = idx[0];
+}
+
+/// One block per aircraft: normalised cumulative weights over particles (the systematic
+/// resampling CDF). Each thread scans a contiguous chunk; chunk totals are scanned in shared
+/// memory. All-infeasible aircraft get cdf[0] = -1: keep every particle as it is.
+__global__ void cdf_kernel(const double* log_w, int particles, int n, double* cdf) {
+  __shared__ double partial[kScanThreads];
+  __shared__ double shared_max;
+  const int i = blockIdx.x;
+  const int t = threadIdx.x;
+  const int chunk = (particles + blockDim.x - 1) / blockDim.x;
+  const int begin = t * chunk;
+  const int end = min(begin + chunk, particles);
+  double m = -INFINITY;
+  for (int l = begin; l < end; ++l) m = fmax(m, log_w[static_cast<std::size_t>(l) * n + i]);
+  partial[t] = m;
+  __syncthreads();
+  for (int stride = blockDim.x / 2; stride > 0; stride /= 2) {
+    if (t < stride) partial[t] = fmax(partial[t], partial[t + stride]);
+    __syncthreads();
+  }
+  if (t == 0) shared_max = partial[0];
+  __syncthreads();
+  const double max_lw = shared_max;
+  double* c = cdf + static_cast<std::size_t>(i) * particles;
+  if (max_lw == -INFINITY) {
+    if (t == 0) c[0] = -1.0;
+    return;
+  }
+  double local = 0.0;
+  for (int l = begin; l < end; ++l) {
+    const double lw = log_w[static_cast<std::size_t>(l) * n + i];
+    local += lw == -INFINITY ? 0.0 : exp(lw - max_lw);
+    c[l] = local;  // chunk-local prefix for now
+  }
+  __syncthreads();
+  partial[t] = local;
+  __syncthreads();
+  // Inclusive scan of the chunk totals (Hillis-Steele; 1024 entries).
+  for (int stride = 1; stride < blockDim.x; stride *= 2) {
+    const double v = t >= stride ? partial[t - stride] : 0.0;
+    __syncthreads();
+    partial[t] += v;
+    __syncthreads();
+  }
+  const double offset = t > 0 ? partial[t - 1] : 0.0;
+  const double total = partial[blockDim.x - 1];
+  for (int l = begin; l < end; ++l) c[l] = (c[l] + offset) / total;
+  if (end == particles && begin < end) c[particles - 1] = 1.0;
+}
+
+/// Per particle: ancestors by systematic resampling, copy and perturb (Algorithm 1 lines
+/// "resample" and "perturb"), with the CPU backend's streams.
+__global__ void resample_perturb_kernel(ProblemView pv, int particles, std::uint64_t seed, std::uint32_t update,
+                                        int iteration, PerturbationSigma sigma, const double* cdf,
+                                        const Control* src, Control* dst) {
+  const int l = blockIdx.x * blockDim.x + threadIdx.x;
+  if (l >= particles) return;
+  const int n = pv.n_aircraft, h = pv.model.horizon;
+  RngStream rng(seed, RngPurpose::Perturbation, update, static_cast<std::uint32_t>(iteration),
+                static_cast<std::uint32_t>(l), 0);
+  for (int i = 0; i < n; ++i) {
+    const double* c = cdf + static_cast<std::size_t>(i) * particles;
+    int a = l;
+    if (c[0] >= 0.0) {
+      RngStream r(seed, RngPurpose::Resampling, update, static_cast<std::uint32_t>(iteration), 0,
+                  static_cast<std::uint32_t>(i));
+      a = systematic_ancestor(c, particles, r.uniform(), l);
+    }
+    const Control* from = src + static_cast<std::size_t>(a) * n * h + i * h;
+    Control* to = dst + static_cast<std::size_t>(l) * n * h + i * h;
+    for (int k = 0; k < h; ++k) to[k] = perturb_control(pv.model.envelope, sigma, from[k], rng);
+  }
+}
+
+int blocks_for(int count, int threads) { return (count + threads - 1) / threads; }
+
+}  // namespace
+
+struct CudaBackend::Impl {
+  CudaBackendSettings cfg;
+  BackendStatus status;
+  int threads_per_particle_kernel = 128;
+  SmcSettings settings;
+  std::uint32_t update = 0;
+  int n = 0, h = 0;
+  int last_iteration = 0, last_samples = 0;
+  ProblemView view;  ///< pointers into the device arrays below
+  DeviceArray<AircraftTask> tasks;
+  DeviceArray<PerformanceParams> perf;
+  DeviceArray<real> wind;
+  DeviceArray<Control> controls, scratch, warm;
+  DeviceArray<unsigned char> warm_mask;
+  DeviceArray<double> log_w, cdf;
+  DeviceArray<int> best_index;
+
+  BackendStatus select() const { return check(cudaSetDevice(cfg.device), "cudaSetDevice"); }
+};
+
+CudaBackend::CudaBackend(CudaBackendSettings settings) : impl_(std::make_unique<Impl>()) {
+  impl_->cfg = settings;
+  std::string why;
+  if (!cuda_device_available(settings.device, why)) {
+    impl_->status = BackendStatus::failure(why);
+    return;
+  }
+  if (settings.evaluate_block_size < kWarp || settings.evaluate_block_size % kWarp != 0 ||
+      settings.evaluate_block_size > 1024) {
+    impl_->status = BackendStatus::failure("evaluate block size must be a multiple of 32 in [32, 1024]");
+    return;
+  }
+  impl_->status = impl_->select();
+  if (!impl_->status.ok) return;
+  // Launch size of the per-particle kernels from the device's occupancy calculator.
+  int min_grid = 0, block = 0;
+  if (cudaOccupancyMaxPotentialBlockSize(&min_grid, &block, resample_perturb_kernel) == cudaSuccess && block > 0) {
+    impl_->threads_per_particle_kernel = block;
+  }
+}
+
+CudaBackend::~CudaBackend() = default;
+
+const BackendStatus& CudaBackend::status() const { return impl_->status; }
+
+BackendStatus CudaBackend::load(const SmcProblem& problem, const SmcSettings& settings, std::uint32_t update,
+                                const std::vector<Control>& warm_controls,
+                                const std::vector<unsigned char>& warm_mask) {
+  Impl& m = *impl_;
+  if (!m.status.ok) return m.status;
+  if (problem.n_aircraft() < 1 || problem.n_aircraft() > kMaxAircraft) {
+    return BackendStatus::failure("aircraft count out of range [1, 64]");
+  }
+  if (problem.model.horizon < 1 || problem.model.horizon > kMaxHorizon) {
+    return BackendStatus::failure("horizon out of range [1, 32]");
+  }
+  TMA_TRY(m.select());
+  m.settings = settings;
+  m.update = update;
+  m.n = problem.n_aircraft();
+  m.h = problem.model.horizon;
+  const std::size_t particles = static_cast<std::size_t>(settings.particles);
+  const std::size_t stride = static_cast<std::size_t>(m.n) * static_cast<std::size_t>(m.h);
+  TMA_TRY(check(m.tasks.resize(problem.tasks.size()), "cudaMalloc tasks"));
+  TMA_TRY(check(m.perf.resize(problem.perf.size()), "cudaMalloc perf"));
+  const std::vector<real>& wind_storage = problem.wind.storage();
+  TMA_TRY(check(m.wind.resize(wind_storage.size() > 0 ? wind_storage.size() : 1), "cudaMalloc wind"));
+  TMA_TRY(check(m.controls.resize(particles * stride), "cudaMalloc controls"));
+  TMA_TRY(check(m.scratch.resize(particles * stride), "cudaMalloc scratch"));
+  TMA_TRY(check(m.warm.resize(stride), "cudaMalloc warm"));
+  TMA_TRY(check(m.warm_mask.resize(static_cast<std::size_t>(m.n)), "cudaMalloc warm mask"));
+  TMA_TRY(check(m.log_w.resize(particles * static_cast<std::size_t>(m.n)), "cudaMalloc log weights"));
+  TMA_TRY(check(m.cdf.resize(particles * static_cast<std::size_t>(m.n)), "cudaMalloc cdf"));
+  TMA_TRY(check(m.best_index.resize(1), "cudaMalloc best index"));
+  TMA_TRY(check(cudaMemcpy(m.tasks.get(), problem.tasks.data(), problem.tasks.size() * sizeof(AircraftTask),
+                           cudaMemcpyHostToDevice), "copy tasks"));
+  TMA_TRY(check(cudaMemcpy(m.perf.get(), problem.perf.data(), problem.perf.size() * sizeof(PerformanceParams),
+                           cudaMemcpyHostToDevice), "copy performance"));
+  if (!wind_storage.empty()) {
+    TMA_TRY(check(cudaMemcpy(m.wind.get(), wind_storage.data(), wind_storage.size() * sizeof(real),
+                             cudaMemcpyHostToDevice), "copy wind"));
+  }
+  m.view = problem.view();
+  m.view.tasks = m.tasks.get();
+  m.view.perf = m.perf.get();
+  m.view.wind = problem.wind.view_on(m.wind.get());
+
+  const bool warm = settings.warm_start && warm_controls.size() == stride && warm_mask.size() == static_cast<std::size_t>(m.n);
+  const int warm_particles = warm ? std::max(1, static_cast<int>(settings.warm_start_fraction * settings.particles)) : 0;
+  std::vector<Control> w = warm ? warm_controls : std::vector<Control>(stride);
+  std::vector<unsigned char> mask = warm ? warm_mask : std::vector<unsigned char>(static_cast<std::size_t>(m.n), 0);
+  TMA_TRY(check(cudaMemcpy(m.warm.get(), w.data(), stride * sizeof(Control), cudaMemcpyHostToDevice), "copy warm"));
+  TMA_TRY(check(cudaMemcpy(m.warm_mask.get(), mask.data(), mask.size(), cudaMemcpyHostToDevice), "copy warm mask"));
+  const int tpb = m.threads_per_particle_kernel;
+  init_controls_kernel<<<blocks_for(settings.particles, tpb), tpb>>>(
+      m.view, settings.particles, warm_particles, settings.seed, update, settings.perturbation, m.warm.get(),
+      m.warm_mask.get(), m.controls.get());
+  TMA_TRY(check(cudaGetLastError(), "init_controls_kernel"));
+  m.last_iteration = 0;
+  return BackendStatus::success();
+}
+
+BackendStatus CudaBackend::evaluate(int iteration, int samples) {
+  Impl& m = *impl_;
+  if (!m.status.ok) return m.status;
+  const int block = m.cfg.evaluate_block_size;
+  const int warps_per_block = block / kWarp;
+  evaluate_kernel<<<blocks_for(m.settings.particles, warps_per_block), block>>>(
+      m.view, m.controls.get(), m.settings.particles, m.settings.seed, m.update, iteration, samples, m.log_w.get());
+  TMA_TRY(check(cudaGetLastError(), "evaluate_kernel launch"));
+  m.last_iteration = iteration;
+  m.last_samples = samples;
+  return BackendStatus::success();
+}
+
+BackendStatus CudaBackend::best(BestParticle& out) {
+  Impl& m = *impl_;
+  if (!m.status.ok) return m.status;
+  if (m.last_iteration == 0) return BackendStatus::failure("no iteration evaluated");
+  best_particle_kernel<<<1, kScanThreads>>>(m.log_w.get(), m.settings.particles, m.n, m.best_index.get());
+  TMA_TRY(check(cudaGetLastError(), "best_particle_kernel launch"));
+  int l = 0;
+  TMA_TRY(check(cudaMemcpy(&l, m.best_index.get(), sizeof(int), cudaMemcpyDeviceToHost), "evaluate/best"));
+  const std::size_t stride = static_cast<std::size_t>(m.n) * static_cast<std::size_t>(m.h);
+  out.particle = l;
+  out.iteration = m.last_iteration;
+  out.samples = m.last_samples;
+  out.controls.resize(stride);
+  out.log_weight.resize(static_cast<std::size_t>(m.n));
+  TMA_TRY(check(cudaMemcpy(out.controls.data(), m.controls.get() + static_cast<std::size_t>(l) * stride,
+                           stride * sizeof(Control), cudaMemcpyDeviceToHost), "copy best controls"));
+  TMA_TRY(check(cudaMemcpy(out.log_weight.data(), m.log_w.get() + static_cast<std::size_t>(l) * m.n,
+                           static_cast<std::size_t>(m.n) * sizeof(double), cudaMemcpyDeviceToHost),
+                "copy best log weights"));
+  out.failed_aircraft = 0;
+  for (double v : out.log_weight) out.failed_aircraft += std::isinf(v) && v < 0;
+  return BackendStatus::success();
+}
+
+BackendStatus CudaBackend::resample_and_perturb(int iteration) {
+  Impl& m = *impl_;
+  if (!m.status.ok) return m.status;
+  cdf_kernel<<<m.n, kScanThreads>>>(m.log_w.get(), m.settings.particles, m.n, m.cdf.get());
+  TMA_TRY(check(cudaGetLastError(), "cdf_kernel launch"));
+  const int tpb = m.threads_per_particle_kernel;
+  resample_perturb_kernel<<<blocks_for(m.settings.particles, tpb), tpb>>>(
+      m.view, m.settings.particles, m.settings.seed, m.update, iteration, m.settings.perturbation, m.cdf.get(),
+      m.controls.get(), m.scratch.get());
+  TMA_TRY(check(cudaGetLastError(), "resample_perturb_kernel launch"));
+  m.controls.swap(m.scratch);
+  return BackendStatus::success();
+}
+
+BackendStatus CudaBackend::download_log_weights(std::vector<double>& out) const {
+  const Impl& m = *impl_;
+  out.resize(m.log_w.size());
+  return check(cudaMemcpy(out.data(), m.log_w.get(), out.size() * sizeof(double), cudaMemcpyDeviceToHost),
+               "download log weights");
+}
+
+BackendStatus CudaBackend::download_controls(std::vector<Control>& out) const {
+  const Impl& m = *impl_;
+  out.resize(m.controls.size());
+  return check(cudaMemcpy(out.data(), m.controls.get(), out.size() * sizeof(Control), cudaMemcpyDeviceToHost),
+               "download controls");
+}
+
+BackendStatus CudaBackend::upload_controls(const std::vector<Control>& controls) {
+  Impl& m = *impl_;
+  if (controls.size() != m.controls.size()) return BackendStatus::failure("upload_controls: size mismatch");
+  return check(cudaMemcpy(m.controls.get(), controls.data(), controls.size() * sizeof(Control), cudaMemcpyHostToDevice),
+               "upload controls");
+}
+
+bool cuda_device_available(int device, std::string& why) {
+  int count = 0;
+  const cudaError_t e = cudaGetDeviceCount(&count);
+  if (e == cudaErrorInsufficientDriver || e == cudaErrorNoDevice) {
+    why = std::string("no usable GPU: ") + cudaGetErrorString(e);
+    cudaGetLastError();
+    return false;
+  }
+  if (e != cudaSuccess) {
+    why = std::string("cudaGetDeviceCount failed: ") + cudaGetErrorString(e);
+    cudaGetLastError();
+    return false;
+  }
+  if (device < 0 || device >= count) {
+    why = "CUDA device " + std::to_string(device) + " requested, " + std::to_string(count) + " present";
+    return false;
+  }
+  return true;
+}
+
+std::string cuda_device_description(int device) {
+  cudaDeviceProp p{};
+  if (cudaGetDeviceProperties(&p, device) != cudaSuccess) return "unknown device";
+  return std::string(p.name) + " (" + std::to_string(p.multiProcessorCount) + " SMs, cc " + std::to_string(p.major) +
+         "." + std::to_string(p.minor) + ")";
+}
+
+} // namespace tma::gpu

@@ -1,0 +1,197 @@
+// The CUDA backend against the CPU backend (both float32, same counter-based random
+// numbers): each model function, the per-(particle, aircraft) weights, and the whole
+// optimiser's plan quality. Skipped, with the reason, where there is no GPU.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/cpu_backend.hpp"
+#include "core/entry_states.hpp"
+#include "core/performance.hpp"
+#include "core/rollout.hpp"
+#include "core/smc_optimiser.hpp"
+#include "gpu/cuda_backend.hpp"
+#include "model_probe.hpp"
+
+namespace tma {
+namespace {
+
+#define SKIP_WITHOUT_GPU()                                             \
+  do {                                                                 \
+    std::string why;                                                   \
+    if (!gpu::cuda_device_available(0, why)) GTEST_SKIP() << why;      \
+  } while (0)
+
+bool close_rel(double a, double b, double rel, double abs_floor) {
+  return std::fabs(a - b) <= rel * std::max(std::fabs(a), std::fabs(b)) + abs_floor;
+}
+
+TEST(GpuModel, EveryModelFunctionMatchesTheCpu) {
+  SKIP_WITHOUT_GPU();
+  const PerformanceParams p = a320_performance();
+  ModelSettings m;
+  const RunwayFrame f = make_runway_frame(1621.7f, 355.4f, compass_deg_to_chi(257.64f));
+  std::mt19937 gen(42);
+  auto U = [&](float a, float b) { return std::uniform_real_distribution<float>(a, b)(gen); };
+  std::vector<gpu_test::ProbeInput> in(20000);
+  for (auto& x : in) {
+    x.state = AircraftState{U(-40000, 40000), U(-40000, 40000), U(150, 11000), U(70, 180), U(-3.14f, 3.14f), U(45000, 78000)};
+    x.control = Control{U(0, 1), U(-0.43f, 0.43f), U(-0.1f, 0.17f)};
+    x.wind = Wind{U(-20, 20), U(-20, 20)};
+    x.desired_bearing_rad = U(-3.14f, 3.14f);
+  }
+  std::vector<gpu_test::ProbeOutput> dev;
+  std::string why;
+  ASSERT_TRUE(gpu_test::probe_device(p, m, f, in, dev, why)) << why;
+  int landed_mismatch = 0, envelope_mismatch = 0;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const gpu_test::ProbeOutput h = gpu_test::probe_host(p, m, f, in[i]);
+    const gpu_test::ProbeOutput& d = dev[i];
+    // float32 with different libm and fused multiply-adds: a few ulps per operation.
+    ASSERT_TRUE(close_rel(h.next.x_m, d.next.x_m, 1e-5, 1e-2)) << i;
+    ASSERT_TRUE(close_rel(h.next.y_m, d.next.y_m, 1e-5, 1e-2)) << i;
+    ASSERT_TRUE(close_rel(h.next.z_m, d.next.z_m, 1e-5, 1e-2)) << i;
+    ASSERT_TRUE(close_rel(h.next.tas_mps, d.next.tas_mps, 1e-5, 1e-3)) << i;
+    ASSERT_TRUE(close_rel(h.next.mass_kg, d.next.mass_kg, 1e-6, 1e-2)) << i;
+    ASSERT_LT(std::fabs(wrap_pi(h.next.chi_rad - d.next.chi_rad)), 1e-4f) << i;
+    ASSERT_TRUE(close_rel(h.thrust_idle_n, d.thrust_idle_n, 1e-5, 1e-2)) << i;
+    ASSERT_TRUE(close_rel(h.thrust_max_n, d.thrust_max_n, 1e-5, 1e-2)) << i;
+    ASSERT_TRUE(close_rel(h.drag_n, d.drag_n, 1e-5, 1e-2)) << i;
+    ASSERT_TRUE(close_rel(h.fuel_kgps, d.fuel_kgps, 1e-5, 1e-6)) << i;
+    ASSERT_LT(std::fabs(wrap_pi(h.flow_heading - d.flow_heading)), 1e-4f) << i;
+    ASSERT_TRUE(close_rel(h.flow_distance_m, d.flow_distance_m, 1e-4, 1e-1)) << i;
+    for (auto [a, b] : {std::pair{h.heading_score, d.heading_score}, {h.descent_score, d.descent_score},
+                        {h.bearing_score, d.bearing_score}, {h.speed_score, d.speed_score},
+                        {h.altitude_score, d.altitude_score}}) {
+      ASSERT_NEAR(a, b, 1e-4f) << i;
+    }
+    landed_mismatch += h.landed != d.landed;
+    envelope_mismatch += h.envelope != d.envelope;
+  }
+  // Threshold decisions may flip only for inputs within rounding of a limit.
+  EXPECT_LE(landed_mismatch, 2);
+  EXPECT_LE(envelope_mismatch, 2);
+}
+
+SmcProblem fleet(int arrivals, int departures) {
+  SmcProblem p;
+  p.perf = {a320_performance()};
+  Airport ap;
+  ap.tma_radius_m = 30000;
+  ap.runways.push_back(Runway{"27", 1500, 0, kPi, 3000});
+  ap.arrival_runway = ap.departure_runway = "27";
+  p.arrival_runway = ap.runway("27").frame();
+  WindSettings w;
+  w.kind = WindKind::Correlated;
+  w.correlation.time_scale_s = 30;  // short scales: a field that really varies
+  w.correlation.beta_per_m = 1e-4f;
+  p.wind = WindField(w, p.model);
+  for (int i = 0; i < arrivals; ++i) {
+    AircraftTask t;
+    t.initial = arrival_entry_state(ap, p.model, p.perf[0], 40.0f + 25.0f * i);
+    p.tasks.push_back(t);
+  }
+  for (int i = 0; i < departures; ++i) {
+    AircraftTask t;
+    t.role = Role::Departure;
+    t.initial = departure_entry_state(ap, p.perf[0]);
+    t.initial.x_m -= 7000.0f * i;
+    t.initial.z_m += 400.0f * i;
+    t.desired_bearing_rad = 1.0f + 0.7f * i;
+    p.tasks.push_back(t);
+  }
+  prepare_tasks(p);
+  return p;
+}
+
+TEST(GpuBackend, WeightsMatchTheCpuForTheSameControlsAndRandomNumbers) {
+  SKIP_WITHOUT_GPU();
+  const SmcProblem p = fleet(4, 3);
+  SmcSettings s;
+  s.particles = 4096;
+  s.iterations = 3;
+  CpuBackend cpu(0);
+  gpu::CudaBackend gpu_backend;
+  ASSERT_TRUE(gpu_backend.status().ok) << gpu_backend.status().reason;
+  ASSERT_TRUE(cpu.load(p, s, 3, {}, {}).ok);
+  ASSERT_TRUE(gpu_backend.load(p, s, 3, {}, {}).ok);
+  // Initial controls come from the same streams: equal to float rounding.
+  std::vector<Control> gc;
+  ASSERT_TRUE(gpu_backend.download_controls(gc).ok);
+  ASSERT_EQ(gc.size(), cpu.controls().size());
+  for (std::size_t i = 0; i < gc.size(); ++i) {
+    ASSERT_NEAR(gc[i].throttle, cpu.controls()[i].throttle, 1e-6f);
+    ASSERT_NEAR(gc[i].bank_rad, cpu.controls()[i].bank_rad, 1e-6f);
+    ASSERT_NEAR(gc[i].climb_rad, cpu.controls()[i].climb_rad, 1e-6f);
+  }
+  for (int iteration : {1, 2}) {
+    // Feed both the very same controls, then evaluate with the same disturbances.
+    ASSERT_TRUE(gpu_backend.upload_controls(cpu.controls()).ok);
+    const int samples = s.schedule.samples(iteration);
+    ASSERT_TRUE(cpu.evaluate(iteration, samples).ok);
+    ASSERT_TRUE(gpu_backend.evaluate(iteration, samples).ok);
+    std::vector<double> glw;
+    ASSERT_TRUE(gpu_backend.download_log_weights(glw).ok);
+    const std::vector<double>& clw = cpu.log_weights();
+    ASSERT_EQ(glw.size(), clw.size());
+    std::size_t agree = 0, both = 0, close = 0, feasible = 0;
+    for (std::size_t i = 0; i < clw.size(); ++i) {
+      const bool fc = std::isfinite(clw[i]), fg = std::isfinite(glw[i]);
+      agree += fc == fg;
+      feasible += fc;
+      if (fc && fg) {
+        ++both;
+        close += std::fabs(clw[i] - glw[i]) <= 1e-4 * std::fabs(clw[i]) + 1e-9;
+      }
+    }
+    EXPECT_GE(static_cast<double>(agree), 0.999 * clw.size()) << "iteration " << iteration;
+    EXPECT_GT(feasible, clw.size() / 20) << "too few feasible weights to compare";
+    EXPECT_EQ(close, both) << "iteration " << iteration << ": " << (both - close) << " of " << both << " differ";
+    ASSERT_TRUE(cpu.resample_and_perturb(iteration).ok);
+  }
+}
+
+double plan_score(const SmcProblem& p, const BestParticle& b, int* failed) {
+  std::vector<RolloutAircraft> out(static_cast<std::size_t>(p.n_aircraft()));
+  rollout_sample(p.view(), b.controls.data(), nullptr, out.data());
+  double sum = 0;
+  *failed = 0;
+  for (const RolloutAircraft& o : out) {
+    sum += o.total;
+    *failed += o.violations != 0;
+  }
+  return sum / p.n_aircraft();
+}
+
+TEST(GpuBackend, WholeOptimiserReachesTheCpuPlanQuality) {
+  SKIP_WITHOUT_GPU();
+  for (auto [a, d] : {std::pair{1, 0}, {0, 1}, {2, 2}, {3, 3}}) {
+    const SmcProblem p = fleet(a, d);
+    SmcSettings s;
+    s.particles = 2048;
+    s.iterations = 20;
+    CpuBackend cpu(0);
+    gpu::CudaBackend gpu_backend;
+    const SmcResult rc = run_smc(cpu, p, s, 0, {}, {});
+    const SmcResult rg = run_smc(gpu_backend, p, s, 0, {}, {});
+    ASSERT_TRUE(rc.status.ok && rg.status.ok) << rg.status.reason;
+    EXPECT_EQ(rg.iterations_done, 20);
+    EXPECT_EQ(rg.rollouts, rc.rollouts);
+    int fc = 0, fg = 0;
+    const double sc = plan_score(p, rc.best, &fc), sg = plan_score(p, rg.best, &fg);
+    EXPECT_LE(fg, fc) << a << " arrivals, " << d << " departures";
+    EXPECT_GT(sg, sc - 0.02) << a << " arrivals, " << d << " departures: GPU " << sg << " CPU " << sc;
+  }
+}
+
+TEST(GpuBackend, BadDeviceIsAStatusNotAnExit) {
+  gpu::CudaBackend b(gpu::CudaBackendSettings{63, 256});
+  EXPECT_FALSE(b.status().ok);
+  EXPECT_FALSE(b.status().reason.empty());
+  SmcProblem p = fleet(1, 0);
+  EXPECT_FALSE(b.load(p, SmcSettings{}, 0, {}, {}).ok);
+}
+
+}  // namespace
+}  // namespace tma

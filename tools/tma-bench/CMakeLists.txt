@@ -1,0 +1,5 @@
+find_package(CLI11 REQUIRED)
+add_executable(tma-bench main.cpp)
+target_compile_options(tma-bench PRIVATE ${TMA_WARNINGS})
+target_compile_definitions(tma-bench PRIVATE TMA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(tma-bench PRIVATE tma_core tma_adapters_config tma_backends CLI11::CLI11)

@@ -1,0 +1,219 @@
+/// tma-bench: time one MPC update (the whole SMC run of Algorithm 1) on the committed bench
+/// scenario for several aircraft counts N and particle counts L, on the CPU and the GPU in
+/// the same run; print a table, write JSON; sweep the rollout kernel's block size.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "adapters/config/scenario_config.hpp"
+#include "adapters/config/solver_config.hpp"
+#include "core/cpu_backend.hpp"
+#include "core/performance.hpp"
+#include "core/smc_optimiser.hpp"
+#include "gpu/backend_factory.hpp"
+#if defined(TMA_HAVE_CUDA)
+#include "gpu/cuda_backend.hpp"
+#endif
+
+namespace {
+
+using namespace tma;
+
+struct Row {
+  std::string backend;
+  int aircraft = 0, particles = 0, iterations_asked = 0, block = 0;
+  double median_ms = 0;
+  int iterations_done = 0;
+  long long rollouts = 0;
+  double rollouts_per_s = 0, aircraft_steps_per_s = 0;
+  double ratio = 0;  ///< GPU aircraft-steps/s over CPU's, same N and L
+};
+
+SmcProblem make_problem(const config::ScenarioConfig& sc, const ModelSettings& model, int n) {
+  SmcProblem p;
+  p.model = model;
+  p.model.tma_radius_m = sc.airport.tma_radius_m;
+  p.perf = {a320_performance()};
+  p.arrival_runway = sc.airport.runway(sc.airport.arrival_runway).frame();
+  p.wind = WindField(sc.wind, p.model);
+  for (int i = 0; i < n; ++i) {
+    const ScenarioAircraft& a = sc.scenario.aircraft.at(static_cast<std::size_t>(i));
+    AircraftTask t;
+    t.initial = a.initial;
+    t.role = a.role;
+    t.desired_bearing_rad = a.desired_bearing_rad;
+    t.target_alt_m = a.target_alt_m;
+    t.target_tas_mps = a.target_tas_mps;
+    p.tasks.push_back(t);
+  }
+  prepare_tasks(p);
+  return p;
+}
+
+Row measure(RolloutBackend& backend, const std::string& name, const SmcProblem& p, SmcSettings s, int repeats,
+            int block) {
+  std::vector<double> ms;
+  SmcResult last;
+  run_smc(backend, p, s, 1000, {}, {});  // warm-up: allocation, module load
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    last = run_smc(backend, p, s, static_cast<std::uint32_t>(r), {}, {});
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    if (!last.status.ok) {
+      std::cerr << name << ": " << last.status.reason << "\n";
+      break;
+    }
+  }
+  std::sort(ms.begin(), ms.end());
+  Row row;
+  row.backend = name;
+  row.aircraft = p.n_aircraft();
+  row.particles = s.particles;
+  row.iterations_asked = s.iterations;
+  row.block = block;
+  row.median_ms = ms[ms.size() / 2];
+  row.iterations_done = last.iterations_done;
+  row.rollouts = last.rollouts;
+  row.rollouts_per_s = static_cast<double>(last.rollouts) / (row.median_ms * 1e-3);
+  row.aircraft_steps_per_s = row.rollouts_per_s * p.n_aircraft() * p.model.horizon;
+  return row;
+}
+
+void print(const std::vector<Row>& rows, std::ostream& out) {
+  char line[256];
+  std::snprintf(line, sizeof line, "%-6s %4s %8s %5s %6s %12s %6s %12s %12s %14s %9s\n", "backend", "N", "L", "J", "block",
+                "ms/update", "iters", "rollouts", "rollouts/s", "acft-steps/s", "GPU/CPU");
+  out << line;
+  for (const Row& r : rows) {
+    std::snprintf(line, sizeof line, "%-6s %4d %8d %5d %6d %12.1f %6d %12.4g %12.4g %14.4g %9s\n", r.backend.c_str(),
+                  r.aircraft, r.particles, r.iterations_asked, r.block, r.median_ms, r.iterations_done,
+                  static_cast<double>(r.rollouts), r.rollouts_per_s, r.aircraft_steps_per_s,
+                  r.ratio > 0 ? (std::to_string(static_cast<long long>(r.ratio + 0.5)) + "x").c_str() : "-");
+    out << line;
+  }
+}
+
+void write_json(const std::string& path, const std::string& device, const std::vector<Row>& rows,
+                const std::vector<Row>& sweep) {
+  std::ofstream f(path);
+  auto dump = [&](const std::vector<Row>& rs) {
+    f << "[\n";
+    for (std::size_t i = 0; i < rs.size(); ++i) {
+      const Row& r = rs[i];
+      f << "    {\"backend\": \"" << r.backend << "\", \"aircraft\": " << r.aircraft << ", \"particles\": " << r.particles
+        << ", \"iterations_asked\": " << r.iterations_asked << ", \"block\": " << r.block
+        << ", \"median_ms\": " << r.median_ms << ", \"iterations_done\": " << r.iterations_done
+        << ", \"rollouts\": " << r.rollouts << ", \"rollouts_per_s\": " << r.rollouts_per_s
+        << ", \"aircraft_steps_per_s\": " << r.aircraft_steps_per_s << ", \"gpu_over_cpu\": " << r.ratio << "}"
+        << (i + 1 < rs.size() ? "," : "") << "\n";
+    }
+    f << "  ]";
+  };
+  f << "{\n  \"device\": \"" << device << "\",\n  \"rows\": ";
+  dump(rows);
+  f << ",\n  \"block_sweep\": ";
+  dump(sweep);
+  f << "\n}\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"tma-bench: time SMC-MPC updates on the CPU and the GPU"};
+  std::string scenario = std::string(TMA_SOURCE_DIR) + "/config/scenarios/bench.yaml";
+  std::string solver = std::string(TMA_SOURCE_DIR) + "/config/solver/report.yaml";
+  std::string json = "bench.json";
+  std::vector<int> aircraft{1, 5, 10, 20, 40};
+  std::vector<int> particles{1024, 10240, 102400};
+  std::vector<int> blocks{32, 64, 128, 256, 512, 1024};
+  int repeats = 3, cpu_iterations = 0, cpu_max_particles = 10240, cpu_max_aircraft = 10, cpu_threads = 0, device = 0;
+  bool no_gpu = false, no_cpu = false;
+  app.add_option("--scenario", scenario, "bench scenario (first N aircraft)");
+  app.add_option("--solver", solver, "solver profile (J_max, schedule, model)");
+  app.add_option("--aircraft", aircraft, "aircraft counts N");
+  app.add_option("--particles", particles, "particle counts L");
+  app.add_option("--blocks", blocks, "block sizes of the sweep (N = 10, L = 10,240)");
+  app.add_option("--repeats", repeats, "timed updates per row (median)");
+  app.add_option("--cpu-iterations", cpu_iterations, "J_max of the CPU rows (0 = the profile's); fewer keeps it short");
+  app.add_option("--cpu-max-particles", cpu_max_particles);
+  app.add_option("--cpu-max-aircraft", cpu_max_aircraft);
+  app.add_option("--cpu-threads", cpu_threads, "0 = all");
+  app.add_option("--device", device, "CUDA device");
+  app.add_option("--json", json, "JSON output");
+  app.add_flag("--no-gpu", no_gpu);
+  app.add_flag("--no-cpu", no_cpu);
+  CLI11_PARSE(app, argc, argv);
+
+  const config::SolverConfig sv = config::load_solver_config(solver);
+  const PerformanceParams a320 = a320_performance();
+  const config::ScenarioConfig sc = config::load_scenario_config(
+      scenario, sv.model, [](const std::string&) { return 0; }, [&](int) -> const PerformanceParams& { return a320; });
+
+  std::string device_name = "none";
+  std::unique_ptr<RolloutBackend> gpu;
+#if defined(TMA_HAVE_CUDA)
+  std::string why;
+  if (!no_gpu && gpu::cuda_device_available(device, why)) {
+    gpu = std::make_unique<gpu::CudaBackend>(gpu::CudaBackendSettings{device, 256});
+    device_name = gpu::cuda_device_description(device);
+  } else if (!no_gpu) {
+    std::cout << "no GPU: " << why << "\n";
+  }
+#endif
+  std::cout << "device: " << device_name << "; CPU threads: " << (cpu_threads > 0 ? cpu_threads : static_cast<int>(std::thread::hardware_concurrency()))
+            << "; J_max " << sv.smc.iterations << ", SampleSchedule floor(" << sv.smc.schedule.base << " + "
+            << sv.smc.schedule.scale << " e^(" << sv.smc.schedule.rate << " J)), H " << sv.model.horizon << "\n";
+  CpuBackend cpu(cpu_threads);
+  std::vector<Row> rows;
+  for (int n : aircraft) {
+    if (n > static_cast<int>(sc.scenario.aircraft.size())) continue;
+    const SmcProblem p = make_problem(sc, sv.model, n);
+    for (int l : particles) {
+      SmcSettings s = sv.smc;
+      s.particles = l;
+      s.warm_start = false;
+      double cpu_rate = 0;
+      if (!no_cpu && l <= cpu_max_particles && n <= cpu_max_aircraft) {
+        SmcSettings sc_cpu = s;
+        if (cpu_iterations > 0) sc_cpu.iterations = cpu_iterations;
+        rows.push_back(measure(cpu, "cpu", p, sc_cpu, repeats, 0));
+        cpu_rate = rows.back().aircraft_steps_per_s;
+        print({rows.back()}, std::cerr);
+      }
+      if (gpu) {
+        rows.push_back(measure(*gpu, "cuda", p, s, repeats, 256));
+        if (cpu_rate > 0) rows.back().ratio = rows.back().aircraft_steps_per_s / cpu_rate;
+        print({rows.back()}, std::cerr);
+      }
+    }
+  }
+  std::vector<Row> sweep;
+#if defined(TMA_HAVE_CUDA)
+  if (gpu && static_cast<int>(sc.scenario.aircraft.size()) >= 10) {
+    const SmcProblem p = make_problem(sc, sv.model, 10);
+    for (int b : blocks) {
+      gpu::CudaBackend g(gpu::CudaBackendSettings{device, b});
+      SmcSettings s = sv.smc;
+      s.particles = 10240;
+      s.warm_start = false;
+      sweep.push_back(measure(g, "cuda", p, s, repeats, b));
+    }
+  }
+#endif
+  std::cout << "\nMPC update (whole SMC run), median of " << repeats << ":\n";
+  print(rows, std::cout);
+  if (!sweep.empty()) {
+    std::cout << "\nblock-size sweep, N = 10, L = 10,240:\n";
+    print(sweep, std::cout);
+  }
+  write_json(json, device_name, rows, sweep);
+  std::cout << "wrote " << json << "\n";
+  return 0;
+}
