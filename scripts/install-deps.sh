@@ -8,6 +8,7 @@ PACKAGES=(
   libeigen3-dev libspdlog-dev libfmt-dev libyaml-cpp-dev
   nlohmann-json3-dev libcli11-dev libgeographiclib-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools openjdk-17-jre-headless cpp gcc
 )
 
 missing=()

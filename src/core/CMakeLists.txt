@@ -6,6 +6,7 @@ add_library(tma_core STATIC
   entry_states.cpp
   mpc_controller.cpp
   performance.cpp
+  plant.cpp
   smc_optimiser.cpp
   smc_problem.cpp
   thread_pool.cpp

@@ -1,0 +1,142 @@
+#include "advisory_conversion.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+#include "bounds_check.hpp"
+#include "heading_conversion.hpp"
+#include "real_conversion.hpp"
+
+namespace tma::dds {
+
+namespace {
+
+tma_idl::PlanControl to_idl_control(const Control& c, double thrust_n) {
+  tma_idl::PlanControl p;
+  p.throttle(c.throttle);
+  p.thrust_n(thrust_n);
+  p.bank_rad(c.bank_rad);
+  p.climb_rad(c.climb_rad);
+  return p;
+}
+
+Control from_idl_control(const tma_idl::PlanControl& p) {
+  return Control{to_real(p.throttle()), to_real(p.bank_rad()), to_real(p.climb_rad())};
+}
+
+tma_idl::PlanSource to_idl_source(PlanSource s) {
+  switch (s) {
+    case PlanSource::Solved: return tma_idl::PLAN_SOLVED;
+    case PlanSource::Shifted: return tma_idl::PLAN_SHIFTED;
+    case PlanSource::Hold: return tma_idl::PLAN_HOLD;
+  }
+  return tma_idl::PLAN_HOLD;
+}
+
+PlanSource from_idl_source(tma_idl::PlanSource s) {
+  switch (s) {
+    case tma_idl::PLAN_SOLVED: return PlanSource::Solved;
+    case tma_idl::PLAN_SHIFTED: return PlanSource::Shifted;
+    default: return PlanSource::Hold;
+  }
+}
+
+}  // namespace
+
+std::string check_bounds(const AdvisoryMessage& m) {
+  std::string why;
+  check_chars(why, "id", m.id, IdlBounds::id_chars);
+  check_chars(why, "callsign", m.callsign, IdlBounds::callsign_chars);
+  check_chars(why, "performance_type", m.performance_type, IdlBounds::icao_type_chars);
+  check_items(why, "trajectory", m.trajectory.size(), IdlBounds::trajectory_steps);
+  return why;
+}
+
+tma_idl::Advisory to_idl(const AdvisoryMessage& m) {
+  tma_idl::Advisory a;
+  a.id(m.id);
+  a.callsign(m.callsign);
+  a.update(m.update);
+  a.valid_from_s(m.valid_from_s);
+  a.step_s(m.step_s);
+  a.plan_source(to_idl_source(m.plan_source));
+  if (!m.trajectory.empty()) a.next(to_idl_control(m.trajectory.front().control, m.trajectory.front().thrust_n));
+  a.terms().heading_deg(m.terms.heading_deg);
+  a.terms().altitude_ft(m.terms.altitude_ft);
+  a.terms().speed_kt(m.terms.speed_kt);
+  a.terms().vertical_rate_fpm(m.terms.vertical_rate_fpm);
+  a.trajectory().reserve(m.trajectory.size());
+  for (const PlanStepMessage& s : m.trajectory) {
+    tma_idl::PlanStep p;
+    p.time_s(s.time_s);
+    p.control(to_idl_control(s.control, s.thrust_n));
+    p.x_m(s.state.x_m);
+    p.y_m(s.state.y_m);
+    p.z_m(s.state.z_m);
+    p.tas_mps(s.state.tas_mps);
+    p.heading_deg(chi_to_compass_deg(s.state.chi_rad));
+    p.mass_kg(s.state.mass_kg);
+    a.trajectory().push_back(p);
+  }
+  a.costs().total(m.costs.total);
+  a.costs().bearing(m.costs.bearing);
+  a.costs().fuel(m.costs.fuel);
+  a.costs().altitude(m.costs.altitude);
+  a.costs().speed(m.costs.speed);
+  a.costs().heading(m.costs.heading);
+  a.costs().descent(m.costs.descent);
+  a.flags().predicted_conflict(m.flags.predicted_conflict);
+  a.flags().no_feasible_plan(m.flags.no_feasible_plan);
+  a.flags().fallback(m.flags.fallback);
+  a.flags().input_rejected(m.flags.input_rejected);
+  a.flags().surrogate_type(m.flags.surrogate_type);
+  a.flags().stopped_early(m.flags.stopped_early);
+  a.iterations(static_cast<std::uint16_t>(std::clamp(m.iterations, 0, 65535)));
+  a.performance_type(m.performance_type);
+  return a;
+}
+
+AdvisoryMessage from_idl(const tma_idl::Advisory& a) {
+  AdvisoryMessage m;
+  m.id = a.id().to_string();
+  m.callsign = a.callsign().to_string();
+  m.update = a.update();
+  m.valid_from_s = a.valid_from_s();
+  m.step_s = a.step_s();
+  m.plan_source = from_idl_source(a.plan_source());
+  m.terms.heading_deg = a.terms().heading_deg();
+  m.terms.altitude_ft = a.terms().altitude_ft();
+  m.terms.speed_kt = a.terms().speed_kt();
+  m.terms.vertical_rate_fpm = a.terms().vertical_rate_fpm();
+  for (const tma_idl::PlanStep& p : a.trajectory()) {
+    PlanStepMessage s;
+    s.time_s = p.time_s();
+    s.control = from_idl_control(p.control());
+    s.thrust_n = p.control().thrust_n();
+    s.state.x_m = to_real(p.x_m());
+    s.state.y_m = to_real(p.y_m());
+    s.state.z_m = to_real(p.z_m());
+    s.state.tas_mps = to_real(p.tas_mps());
+    s.state.chi_rad = compass_deg_to_chi(p.heading_deg());
+    s.state.mass_kg = to_real(p.mass_kg());
+    m.trajectory.push_back(s);
+  }
+  m.costs.total = to_real(a.costs().total());
+  m.costs.bearing = to_real(a.costs().bearing());
+  m.costs.fuel = to_real(a.costs().fuel());
+  m.costs.altitude = to_real(a.costs().altitude());
+  m.costs.speed = to_real(a.costs().speed());
+  m.costs.heading = to_real(a.costs().heading());
+  m.costs.descent = to_real(a.costs().descent());
+  m.flags.predicted_conflict = a.flags().predicted_conflict();
+  m.flags.no_feasible_plan = a.flags().no_feasible_plan();
+  m.flags.fallback = a.flags().fallback();
+  m.flags.input_rejected = a.flags().input_rejected();
+  m.flags.surrogate_type = a.flags().surrogate_type();
+  m.flags.stopped_early = a.flags().stopped_early();
+  m.iterations = a.iterations();
+  m.performance_type = a.performance_type().to_string();
+  return m;
+}
+
+} // namespace tma::dds

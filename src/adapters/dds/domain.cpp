@@ -1,0 +1,64 @@
+#include "domain.hpp"
+
+#include <stdexcept>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+#include "domain_impl.hpp"
+
+namespace tma::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+Domain::Domain(const DomainSettings& settings) : settings_(settings), impl_(std::make_unique<Impl>()) {
+  if (settings.domain_id < 0 || settings.domain_id > 232) {
+    throw std::runtime_error("dds: domain id " + std::to_string(settings.domain_id) + " outside 0..232");
+  }
+  if (settings.qos_file.empty()) throw std::runtime_error("dds: no QoS profile file given");
+  fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
+  // Loaded explicitly: Fast DDS 2.9 applies XML defaults only after load_profiles() and
+  // merely logs a bad file, so a typo would silently leave every default in place.
+  if (factory->load_XML_profiles_file(settings.qos_file) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error(settings.qos_file + ": cannot load the DDS QoS profiles (missing file or bad XML)");
+  }
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(settings.participant_profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error(settings.qos_file + ": no participant profile '" + settings.participant_profile + "'");
+  }
+  if (!settings.participant_name.empty()) qos.name(settings.participant_name);
+  impl_->qos_file = settings.qos_file;
+  impl_->participant = factory->create_participant(static_cast<fdds::DomainId_t>(settings.domain_id), qos);
+  if (impl_->participant == nullptr) {
+    throw std::runtime_error("dds: cannot create a participant on domain " + std::to_string(settings.domain_id) +
+                             " with profile '" + settings.participant_profile + "'");
+  }
+}
+
+Domain::~Domain() {
+  if (impl_->participant == nullptr) return;
+  impl_->participant->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(impl_->participant);
+}
+
+fdds::Topic* Domain::Impl::topic(const std::string& name, fdds::TypeSupport type) {
+  std::lock_guard<std::mutex> lock(mutex);
+  const auto it = topics.find(name);
+  if (it != topics.end()) {
+    if (it->second->get_type_name() != type.get_type_name()) {
+      throw std::runtime_error("dds: topic '" + name + "' already has type " + it->second->get_type_name());
+    }
+    return it->second;
+  }
+  // Registering a type twice under the same name is accepted by Fast DDS.
+  if (type.register_type(participant) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("dds: cannot register type " + type.get_type_name());
+  }
+  fdds::Topic* t = participant->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (t == nullptr) throw std::runtime_error("dds: cannot create topic '" + name + "'");
+  topics.emplace(name, t);
+  return t;
+}
+
+} // namespace tma::dds

@@ -1,0 +1,298 @@
+#include "endpoints.hpp"
+
+#include <atomic>
+#include <map>
+#include <stdexcept>
+#include <thread>
+
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <fastdds/dds/core/condition/StatusCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/core/status/StatusMask.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+#include "advisory_conversion.hpp"
+#include "domain_impl.hpp"
+#include "frame_conversion.hpp"
+#include "state_conversion.hpp"
+#include "status_conversion.hpp"
+#include "tma_idl/advisoryPubSubTypes.h"
+#include "tma_idl/aircraft_statePubSubTypes.h"
+#include "tma_idl/service_statusPubSubTypes.h"
+#include "tma_idl/surveillance_framePubSubTypes.h"
+
+namespace tma::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+/// IDL type, generated type support and key of each message.
+template <class Message> struct Traits;
+
+template <> struct Traits<StateMessage> {
+  using Idl = tma_idl::AircraftState;
+  using PubSub = tma_idl::AircraftStatePubSubType;
+  static constexpr bool keyed = true;
+  static std::string id_of(const Idl& s) { return s.id().to_string(); }
+  static Idl key_sample(const std::string& id) { Idl s; s.id(id); return s; }
+};
+
+template <> struct Traits<AdvisoryMessage> {
+  using Idl = tma_idl::Advisory;
+  using PubSub = tma_idl::AdvisoryPubSubType;
+  static constexpr bool keyed = true;
+  static std::string id_of(const Idl& a) { return a.id().to_string(); }
+  static Idl key_sample(const std::string& id) { Idl a; a.id(id); return a; }
+};
+
+template <> struct Traits<FrameMessage> {
+  using Idl = tma_idl::SurveillanceFrame;
+  using PubSub = tma_idl::SurveillanceFramePubSubType;
+  static constexpr bool keyed = false;
+  static std::string id_of(const Idl&) { return {}; }
+  static Idl key_sample(const std::string&) { return {}; }
+};
+
+template <> struct Traits<StatusMessage> {
+  using Idl = tma_idl::ServiceStatus;
+  using PubSub = tma_idl::ServiceStatusPubSubType;
+  static constexpr bool keyed = false;
+  static std::string id_of(const Idl&) { return {}; }
+  static Idl key_sample(const std::string&) { return {}; }
+};
+
+eprosima::fastrtps::Duration_t seconds(double s) { return eprosima::fastrtps::Duration_t(static_cast<long double>(s)); }
+
+template <class Qos>
+void apply(const EndpointQos& q, Qos& qos) {
+  if (q.deadline_s) {
+    if (!(*q.deadline_s > 0.0)) throw std::runtime_error("dds: deadline of profile '" + q.profile + "' must be > 0 s");
+    qos.deadline().period = seconds(*q.deadline_s);
+  }
+}
+
+/// Polls a matched count until it reaches `count` (discovery takes 10-20 ms on loopback).
+template <class CountFn>
+bool wait_for_count(CountFn current, int count, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (current() < count) {
+    if (std::chrono::steady_clock::now() >= end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------
+// Writer
+
+template <class Message>
+struct Writer<Message>::Impl {
+  fdds::DomainParticipant* participant = nullptr;
+  fdds::Publisher* publisher = nullptr;
+  fdds::DataWriter* writer = nullptr;
+};
+
+template <class Message>
+Writer<Message>::Writer(Domain& domain, const std::string& topic, const EndpointQos& qos)
+    : impl_(std::make_unique<Impl>()) {
+  using T = Traits<Message>;
+  Domain::Impl& d = domain.impl();
+  impl_->participant = d.participant;
+  fdds::Topic* t = d.topic(topic, fdds::TypeSupport(new typename T::PubSub()));
+  impl_->publisher = d.participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  if (impl_->publisher == nullptr) throw std::runtime_error("dds: cannot create a publisher for '" + topic + "'");
+  fdds::DataWriterQos wq;
+  if (impl_->publisher->get_datawriter_qos_from_profile(qos.profile, wq) != ReturnCode_t::RETCODE_OK) {
+    d.participant->delete_publisher(impl_->publisher);
+    throw std::runtime_error(d.qos_file + ": no data_writer profile '" + qos.profile + "'");
+  }
+  apply(qos, wq);
+  impl_->writer = impl_->publisher->create_datawriter(t, wq);
+  if (impl_->writer == nullptr) {
+    d.participant->delete_publisher(impl_->publisher);
+    throw std::runtime_error("dds: cannot create a writer on '" + topic + "' with profile '" + qos.profile + "'");
+  }
+}
+
+template <class Message>
+Writer<Message>::~Writer() {
+  impl_->publisher->delete_contained_entities();
+  impl_->participant->delete_publisher(impl_->publisher);
+}
+
+template <class Message>
+WriteResult Writer<Message>::write(const Message& m) {
+  // Fixed strings would truncate and an oversized bounded sequence fails write() silently:
+  // check first, so the caller can count and log it.
+  std::string why = check_bounds(m);
+  if (!why.empty()) return {false, why};
+  typename Traits<Message>::Idl sample = to_idl(m);
+  if (!impl_->writer->write(&sample)) return {false, "DataWriter::write refused the sample"};
+  return {};
+}
+
+template <class Message>
+WriteResult Writer<Message>::dispose(const std::string& id) {
+  if (!Traits<Message>::keyed) return {false, "dispose on an unkeyed topic"};
+  typename Traits<Message>::Idl sample = Traits<Message>::key_sample(id);
+  if (impl_->writer->dispose(&sample, fdds::HANDLE_NIL) != ReturnCode_t::RETCODE_OK) {
+    return {false, "DataWriter::dispose refused instance '" + id + "'"};
+  }
+  return {};
+}
+
+template <class Message>
+int Writer<Message>::matched_readers() const {
+  fdds::PublicationMatchedStatus s;
+  impl_->writer->get_publication_matched_status(s);
+  return s.current_count;
+}
+
+template <class Message>
+bool Writer<Message>::wait_for_readers(int count, std::chrono::milliseconds timeout) const {
+  return wait_for_count([this] { return matched_readers(); }, count, timeout);
+}
+
+// ---------------------------------------------------------------------------------------
+// Reader
+
+template <class Message>
+struct Reader<Message>::Impl {
+  fdds::DomainParticipant* participant = nullptr;
+  fdds::Subscriber* subscriber = nullptr;
+  fdds::DataReader* reader = nullptr;
+  ReaderHandlers<Message> handlers;
+  fdds::GuardCondition stop;
+  std::thread thread;
+  /// Kept by the WaitSet thread: reading the status from another thread would reset its
+  /// change flag and hide the event from the WaitSet.
+  std::atomic<int> matched{0};
+  /// Instance handle -> id, learnt from valid samples: Fast DDS 2.9 has no get_key_value, and
+  /// a disposal arrives as an invalid sample carrying only the handle.
+  std::map<fdds::InstanceHandle_t, std::string> ids;
+
+  void run();
+  void take_all();
+  std::string id_of(const fdds::InstanceHandle_t& h) const {
+    const auto it = ids.find(h);
+    return it == ids.end() ? std::string() : it->second;
+  }
+};
+
+template <class Message>
+void Reader<Message>::Impl::run() {
+  fdds::WaitSet waitset;
+  waitset.attach_condition(reader->get_statuscondition());
+  waitset.attach_condition(stop);
+  fdds::ConditionSeq active;
+  for (;;) {
+    if (waitset.wait(active, eprosima::fastrtps::c_TimeInfinite) != ReturnCode_t::RETCODE_OK) continue;
+    if (stop.get_trigger_value()) return;
+    // Every changed status is read, which resets it; otherwise the WaitSet would spin.
+    const fdds::StatusMask changes = reader->get_status_changes();
+    if (changes.is_active(fdds::StatusMask::subscription_matched())) {
+      fdds::SubscriptionMatchedStatus s;
+      reader->get_subscription_matched_status(s);
+      matched = s.current_count;
+      if (handlers.on_matched) handlers.on_matched(s.current_count);
+    }
+    if (changes.is_active(fdds::StatusMask::liveliness_changed())) {
+      fdds::LivelinessChangedStatus s;
+      reader->get_liveliness_changed_status(s);
+      if (handlers.on_liveliness) handlers.on_liveliness(s.alive_count);
+    }
+    if (changes.is_active(fdds::StatusMask::requested_deadline_missed())) {
+      fdds::RequestedDeadlineMissedStatus s;
+      reader->get_requested_deadline_missed_status(s);
+      if (handlers.on_deadline_missed) handlers.on_deadline_missed(id_of(s.last_instance_handle));
+    }
+    if (changes.is_active(fdds::StatusMask::data_available())) take_all();
+  }
+}
+
+template <class Message>
+void Reader<Message>::Impl::take_all() {
+  using T = Traits<Message>;
+  typename T::Idl sample;
+  fdds::SampleInfo info;
+  while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+    if (info.valid_data) {
+      if (T::keyed) ids[info.instance_handle] = T::id_of(sample);
+      if (handlers.on_sample) handlers.on_sample(from_idl(sample));
+    } else if (info.instance_state == fdds::NOT_ALIVE_DISPOSED_INSTANCE_STATE) {
+      const auto it = ids.find(info.instance_handle);
+      if (it == ids.end()) continue;
+      const std::string id = it->second;
+      ids.erase(it);
+      if (handlers.on_disposed) handlers.on_disposed(id);
+    }
+  }
+}
+
+template <class Message>
+Reader<Message>::Reader(Domain& domain, const std::string& topic, const EndpointQos& qos,
+                        ReaderHandlers<Message> handlers)
+    : impl_(std::make_unique<Impl>()) {
+  using T = Traits<Message>;
+  Domain::Impl& d = domain.impl();
+  impl_->participant = d.participant;
+  impl_->handlers = std::move(handlers);
+  fdds::Topic* t = d.topic(topic, fdds::TypeSupport(new typename T::PubSub()));
+  impl_->subscriber = d.participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (impl_->subscriber == nullptr) throw std::runtime_error("dds: cannot create a subscriber for '" + topic + "'");
+  fdds::DataReaderQos rq;
+  if (impl_->subscriber->get_datareader_qos_from_profile(qos.profile, rq) != ReturnCode_t::RETCODE_OK) {
+    d.participant->delete_subscriber(impl_->subscriber);
+    throw std::runtime_error(d.qos_file + ": no data_reader profile '" + qos.profile + "'");
+  }
+  apply(qos, rq);
+  // No listener: every status is served by the WaitSet thread.
+  impl_->reader = impl_->subscriber->create_datareader(t, rq, nullptr, fdds::StatusMask::none());
+  if (impl_->reader == nullptr) {
+    d.participant->delete_subscriber(impl_->subscriber);
+    throw std::runtime_error("dds: cannot create a reader on '" + topic + "' with profile '" + qos.profile + "'");
+  }
+  impl_->reader->get_statuscondition().set_enabled_statuses(
+      fdds::StatusMask::data_available() << fdds::StatusMask::liveliness_changed()
+      << fdds::StatusMask::requested_deadline_missed() << fdds::StatusMask::subscription_matched());
+  impl_->thread = std::thread([impl = impl_.get()] { impl->run(); });
+}
+
+template <class Message>
+Reader<Message>::~Reader() {
+  impl_->stop.set_trigger_value(true);
+  impl_->thread.join();
+  impl_->subscriber->delete_contained_entities();
+  impl_->participant->delete_subscriber(impl_->subscriber);
+}
+
+template <class Message>
+int Reader<Message>::matched_writers() const {
+  return impl_->matched.load();
+}
+
+template <class Message>
+bool Reader<Message>::wait_for_writers(int count, std::chrono::milliseconds timeout) const {
+  return wait_for_count([this] { return matched_writers(); }, count, timeout);
+}
+
+template class Writer<StateMessage>;
+template class Writer<FrameMessage>;
+template class Writer<AdvisoryMessage>;
+template class Writer<StatusMessage>;
+template class Reader<StateMessage>;
+template class Reader<FrameMessage>;
+template class Reader<AdvisoryMessage>;
+template class Reader<StatusMessage>;
+
+} // namespace tma::dds

@@ -1,0 +1,88 @@
+#pragma once
+/// @file endpoints.hpp
+/// @brief Typed RAII roles on a Domain, in core terms: a Writer<M> publishes messages M
+/// (converted to IDL, bounds checked first), a Reader<M> delivers them from its own WaitSet
+/// thread. M is one of StateMessage, FrameMessage, AdvisoryMessage, StatusMessage.
+///
+/// QoS comes from a named profile of the domain's XML file; the Deadline period is set here
+/// because it depends on the update interval and the clock rate (SPEC "accelerated clocks":
+/// scaled by 1/K), which XML cannot express.
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "domain.hpp"
+#include "messages.hpp"
+
+namespace tma::dds {
+
+struct EndpointQos {
+  std::string profile;               ///< data_writer / data_reader profile name in the QoS file
+  std::optional<double> deadline_s;  ///< per-instance Deadline period; empty keeps the profile's
+};
+
+/// Result of a write: false with the reason when the message exceeds the IDL bounds or
+/// Fast DDS refused it.
+struct WriteResult {
+  bool ok = true;
+  std::string error;
+};
+
+template <class Message>
+class Writer {
+ public:
+  /// Creates a publisher and a data writer on `topic`; throws std::runtime_error naming the
+  /// profile or topic on failure.
+  Writer(Domain& domain, const std::string& topic, const EndpointQos& qos);
+  /// Deletes the data writer and its publisher.
+  ~Writer();
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  WriteResult write(const Message& m);
+  /// Tells readers that the instance with this id is gone (keyed messages: state, advisory).
+  WriteResult dispose(const std::string& id);
+
+  int matched_readers() const;
+  /// Waits until at least `count` readers are matched; false on timeout.
+  bool wait_for_readers(int count, std::chrono::milliseconds timeout) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// What a Reader reports, each from the reader's WaitSet thread: handlers must only copy
+/// what they get into their owner's structures (no solver work, no blocking).
+template <class Message>
+struct ReaderHandlers {
+  std::function<void(Message&&)> on_sample;
+  std::function<void(const std::string& id)> on_disposed;         ///< keyed messages
+  std::function<void(int alive_writers)> on_liveliness;          ///< a writer appeared or died
+  std::function<void(const std::string& id)> on_deadline_missed;  ///< per instance; id empty if unkeyed
+  std::function<void(int matched_writers)> on_matched;
+};
+
+template <class Message>
+class Reader {
+ public:
+  /// Creates a subscriber and a data reader on `topic` and starts the WaitSet thread;
+  /// throws std::runtime_error naming the profile or topic on failure.
+  Reader(Domain& domain, const std::string& topic, const EndpointQos& qos, ReaderHandlers<Message> handlers);
+  /// Stops the thread through a guard condition, then deletes the reader and its subscriber.
+  ~Reader();
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  int matched_writers() const;
+  /// Waits until at least `count` writers are matched; false on timeout.
+  bool wait_for_writers(int count, std::chrono::milliseconds timeout) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace tma::dds

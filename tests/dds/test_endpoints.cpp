@@ -1,0 +1,113 @@
+// Real Fast DDS endpoints on loopback (own domain ids 111-113): samples flow in core terms,
+// disposal and liveliness are reported, bounds are checked before write(), and QoS file
+// errors name the file and profile.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "adapters/dds/endpoints.hpp"
+#include "inbox.hpp"
+
+namespace tma::dds {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::Inbox;
+
+std::string qos_file() { return std::string(TMA_SOURCE_DIR) + "/config/service/qos.xml"; }
+
+DomainSettings domain(int id) {
+  DomainSettings s;
+  s.domain_id = id;
+  s.qos_file = qos_file();
+  return s;
+}
+
+StateMessage state(const std::string& id, double t) {
+  StateMessage m;
+  m.id = id;
+  m.callsign = id;
+  m.icao_type = "A320";
+  m.time_s = t;
+  m.state = AircraftState{1000.0f, 2000.0f, 3000.0f, 120.0f, 1.0f, 60000.0f};
+  return m;
+}
+
+TEST(DdsEndpoints, QosFileErrorsNameTheFileAndProfile) {
+  DomainSettings bad = domain(111);
+  bad.qos_file = "/nonexistent/qos.xml";
+  try {
+    Domain d(bad);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/qos.xml"), std::string::npos) << e.what();
+  }
+  Domain d(domain(111));
+  try {
+    Writer<StateMessage> w(d, "tma/test/states", EndpointQos{"no_such_profile", std::nullopt});
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_profile"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("qos.xml"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DdsEndpoints, StatesFlowInCoreTermsAndDisposalIsReported) {
+  Domain d(domain(112));
+  Inbox<StateMessage> got;
+  Inbox<std::string> gone;
+  ReaderHandlers<StateMessage> h;
+  h.on_sample = [&](StateMessage&& m) { got.push(std::move(m)); };
+  h.on_disposed = [&](const std::string& id) { gone.push(id); };
+  Reader<StateMessage> reader(d, "tma/test/states", EndpointQos{"tma_states_reader", 1.0}, h);
+  Writer<StateMessage> writer(d, "tma/test/states", EndpointQos{"tma_states_writer", 1.0});
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  ASSERT_TRUE(reader.wait_for_writers(1, 5s));
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(writer.write(state("AC" + std::to_string(k), 10.0 * k)).ok);
+  ASSERT_TRUE(got.wait_for_count(3, 5s));
+  // Across instances a reader does not keep the write order (hence the frames' id lists).
+  std::vector<StateMessage> v = got.items();
+  std::sort(v.begin(), v.end(), [](const StateMessage& a, const StateMessage& b) { return a.id < b.id; });
+  EXPECT_EQ(v[0].id, "AC0");
+  EXPECT_EQ(v[2].time_s, 20.0);
+  EXPECT_EQ(v[1].state.z_m, 3000.0f);
+  ASSERT_TRUE(writer.dispose("AC1").ok);
+  ASSERT_TRUE(gone.wait_for_count(1, 5s));
+  EXPECT_EQ(gone.items()[0], "AC1");
+}
+
+TEST(DdsEndpoints, OversizedAdvisoryIsRefusedBeforeWrite) {
+  Domain d(domain(113));
+  Writer<AdvisoryMessage> writer(d, "tma/test/advisories", EndpointQos{"tma_advisories_writer", std::nullopt});
+  AdvisoryMessage a;
+  a.id = "ARR01";
+  a.trajectory.resize(33);
+  const WriteResult r = writer.write(a);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("trajectory has 33 elements"), std::string::npos) << r.error;
+  a.trajectory.resize(6);
+  EXPECT_TRUE(writer.write(a).ok);
+}
+
+TEST(DdsEndpoints, ReaderSeesAWriterGoAway) {
+  Domain display(domain(114));
+  Inbox<int> alive;
+  ReaderHandlers<StatusMessage> h;
+  h.on_liveliness = [&](int n) { alive.push(n); };
+  Reader<StatusMessage> reader(display, "tma/test/status", EndpointQos{"tma_status_reader", std::nullopt}, h);
+  {
+    Domain service(domain(114));
+    Writer<StatusMessage> writer(service, "tma/test/status", EndpointQos{"tma_status_writer", std::nullopt});
+    ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+    StatusMessage s;
+    s.service = "test";
+    ASSERT_TRUE(writer.write(s).ok);
+    ASSERT_TRUE(alive.wait_until([](const std::vector<int>& v) { return !v.empty() && v.back() == 1; }, 5s));
+  }
+  EXPECT_TRUE(alive.wait_until([](const std::vector<int>& v) { return !v.empty() && v.back() == 0; }, 5s));
+}
+
+}  // namespace
+}  // namespace tma::dds
