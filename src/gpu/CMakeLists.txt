@@ -11,6 +11,12 @@ if(TMA_HAVE_CUDA)
   # Warnings are errors on the device side too (STYLE 12).
   target_compile_options(tma_gpu PRIVATE
     $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -Werror=all-warnings -Xcompiler=-Wall,-Wextra,-Werror -lineinfo>)
+  # Fast transcendentals (__sinf, __expf, ...) trade a few ulps for speed; the equivalence
+  # tests decide whether the plan stays the CPU's.
+  option(TMA_CUDA_FAST_MATH "Build the CUDA backend with --use_fast_math" OFF)
+  if(TMA_CUDA_FAST_MATH)
+    target_compile_options(tma_gpu PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--use_fast_math>)
+  endif()
   target_link_libraries(tma_gpu PUBLIC tma_core CUDA::cudart_static)
   target_compile_definitions(tma_backends PUBLIC TMA_HAVE_CUDA=1)
   target_link_libraries(tma_backends PUBLIC tma_gpu)
