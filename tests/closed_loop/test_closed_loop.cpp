@@ -13,8 +13,10 @@ namespace {
 
 std::string config_path(const std::string& rel) { return std::string(TMA_SOURCE_DIR) + "/config/" + rel; }
 
-SimResult run(const std::string& scenario, std::optional<std::uint64_t> seed = std::nullopt, int threads = 2) {
+SimResult run(const std::string& scenario, std::optional<std::uint64_t> seed = std::nullopt, int threads = 2,
+               std::optional<int> iterations = std::nullopt) {
   SimOptions o;
+  o.iterations = iterations;
   o.scenario_path = config_path("scenarios/" + scenario);
   o.solver_path = config_path("solver/test.yaml");
   o.threads = threads;
@@ -74,8 +76,8 @@ TEST(ClosedLoop, HeadOnPairKeepsSeparation) {
 }
 
 TEST(ClosedLoop, SameSeedSameTrajectoryWhateverTheThreadCount) {
-  const SimResult a = run("head_on.yaml", 5, 1);
-  const SimResult b = run("head_on.yaml", 5, 2);
+  const SimResult a = run("head_on.yaml", 5, 1, 4);
+  const SimResult b = run("head_on.yaml", 5, 3, 4);
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
   for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
     ASSERT_EQ(0, std::memcmp(&a.trajectory[i].state, &b.trajectory[i].state, sizeof(AircraftState))) << "row " << i;
