@@ -6,5 +6,9 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh build
 ctest --test-dir build --output-on-failure --timeout 1200
-bash scripts/build.sh build-asan -DTMA_SANITIZE=ON -DTMA_BUILD_TOOLS=OFF -DTMA_DDS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
-ctest --test-dir build-asan --output-on-failure -R "^(Atmosphere|Dynamics|FlowField|Envelope|Separation|LandingEnvelope|Resampling|Random|SmcOptimiser|Determinism|DepartureBearing|Fuel|DepartureAltitude|Speed|ArrivalHeading|DescentAngle|Objective|CostTerms|ConfigTest|Wind)"
+generator=()
+command -v ninja > /dev/null && generator=(-G Ninja)
+cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTMA_SANITIZE=ON -DTMA_BUILD_TOOLS=OFF \
+  -DTMA_DDS=OFF -DTMA_CUDA=OFF
+cmake --build build-asan -j "$(nproc)" --target test_core test_config
+ctest --test-dir build-asan --output-on-failure -R "^(Atmosphere|Dynamics|FlowField|Envelope|Separation|LandingEnvelope|Resampling|Random|SmcOptimiser|Determinism|DepartureBearing|Fuel|DepartureAltitude|Speed|ArrivalHeading|DescentAngle|Objective|CostTerms|ConfigTest|CommittedConfigs)\\."
