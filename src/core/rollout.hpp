@@ -64,6 +64,41 @@ TMA_HD inline bool accumulate_step_terms(const ProblemView& pv, const AircraftTa
   return false;
 }
 
+/// The body of the aircraft loop: predicted step k (0-based) of aircraft i, at time t_s,
+/// under the realisation `ws` (nullptr: the nominal wind). Both backends call it, the CPU
+/// from rollout_sample's aircraft loop, the GPU from one lane per aircraft.
+TMA_HD inline void rollout_aircraft_step(const ProblemView& pv, int i, int k, const Control* controls,
+                                         const WindState* ws, real t_s, bool landed_before, AircraftState& s,
+                                         TermSums& sums, RolloutAircraft& out) {
+  const AircraftTask& t = pv.tasks[i];
+  if (landed_before) {  // report 3.10: a landed arrival scores 1 for the rest
+    sums.a += 1.0f;
+    sums.b += 1.0f;
+    sums.c += 1.0f;
+    return;
+  }
+  const PerformanceParams& perf = pv.perf[t.perf_index];
+  const Control c = controls[i * pv.model.horizon + k];
+  const Wind w = ws != nullptr ? wind_at(pv.wind, *ws, s.x_m, s.y_m, s.z_m, t_s)
+                               : wind_nominal_at(pv.wind.nominal, s.z_m, t_s);
+  const AeroConfig cfg = aero_config_for(pv.model.approach, t.role, pv.arrival_runway, s);
+  const StepResult r = step_dynamics(perf, cfg, s, c, w, pv.model.dt_s);
+  s = r.next;
+  sums.burn_kg += r.fuel_kg;
+  out.violations |= check_control_envelope(pv.model.envelope, c);
+  out.violations |= check_state_envelope(pv.model.envelope, s, perf.oew_kg);
+  const bool in_envelope = accumulate_step_terms(pv, t, s, k + 1, sums);
+  if (in_envelope && out.landed_step == 0) out.landed_step = k + 1;
+}
+
+/// J_T of aircraft i from its sums over the horizon (SPEC E2, E3).
+TMA_HD inline CostBreakdown rollout_aircraft_costs(const ProblemView& pv, int i, const TermSums& sums) {
+  const AircraftTask& t = pv.tasks[i];
+  const real fuel_term = fuel_score(sums.burn_kg, t.fuel_max_kg);
+  return t.role == Role::Arrival ? arrival_objective(pv.model.arrival_weights, sums, pv.model.horizon, fuel_term)
+                                 : departure_objective(pv.model.departure_weights, sums, pv.model.horizon, fuel_term);
+}
+
 /// Runs one sample. `controls` holds n_aircraft * H controls, aircraft-major. `rng` drives
 /// the disturbance; pass nullptr for the nominal (forecast-only) trajectory.
 TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls, RngStream* rng,
@@ -89,26 +124,9 @@ TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls
     }
     const real t_s = pv.start_time_s + static_cast<real>(k) * dt;  // start of predicted step k+1
     for (int i = 0; i < n; ++i) {
-      const AircraftTask& t = pv.tasks[i];
-      if (landed_before[i]) {  // report 3.10: a landed arrival scores 1 for the rest
-        sums[i].a += 1.0f;
-        sums[i].b += 1.0f;
-        sums[i].c += 1.0f;
-        continue;
-      }
-      const PerformanceParams& perf = pv.perf[t.perf_index];
-      const Control c = controls[i * h + k];
-      const Wind w = rng != nullptr ? wind_at(pv.wind, ws, s[i].x_m, s[i].y_m, s[i].z_m, t_s)
-                                    : wind_nominal_at(pv.wind.nominal, s[i].z_m, t_s);
-      const AeroConfig cfg = aero_config_for(pv.model.approach, t.role, pv.arrival_runway, s[i]);
-      const StepResult r = step_dynamics(perf, cfg, s[i], c, w, dt);
-      s[i] = r.next;
-      sums[i].burn_kg += r.fuel_kg;
-      out[i].violations |= check_control_envelope(pv.model.envelope, c);
-      out[i].violations |= check_state_envelope(pv.model.envelope, s[i], perf.oew_kg);
-      const bool in_envelope = accumulate_step_terms(pv, t, s[i], k + 1, sums[i]);
-      if (in_envelope && out[i].landed_step == 0) out[i].landed_step = k + 1;
-      if (record.trajectory != nullptr) record.trajectory[i * h + k] = s[i];
+      rollout_aircraft_step(pv, i, k, controls, rng != nullptr ? &ws : nullptr, t_s, landed_before[i], s[i], sums[i],
+                            out[i]);
+      if (record.trajectory != nullptr && !landed_before[i]) record.trajectory[i * h + k] = s[i];
     }
     // Binary constraints among aircraft still flying at this step (report eq. avoidance):
     // a loss zeroes both aircraft's weights.
@@ -130,11 +148,7 @@ TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls
     }
   }
   for (int i = 0; i < n; ++i) {
-    const AircraftTask& t = pv.tasks[i];
-    const real fuel_term = fuel_score(sums[i].burn_kg, t.fuel_max_kg);
-    const CostBreakdown c = t.role == Role::Arrival
-                                ? arrival_objective(pv.model.arrival_weights, sums[i], h, fuel_term)
-                                : departure_objective(pv.model.departure_weights, sums[i], h, fuel_term);
+    const CostBreakdown c = rollout_aircraft_costs(pv, i, sums[i]);
     out[i].total = c.total;
     if (record.costs != nullptr) record.costs[i] = c;
   }

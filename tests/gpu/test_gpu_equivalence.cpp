@@ -105,11 +105,14 @@ SmcProblem fleet(int arrivals, int departures) {
   return p;
 }
 
-TEST(GpuBackend, WeightsMatchTheCpuForTheSameControlsAndRandomNumbers) {
+// Both rollout kernels: a lane per aircraft (N <= 32) and a lane per sample (N > 32).
+class GpuWeights : public ::testing::TestWithParam<std::pair<int, int>> {};
+
+TEST_P(GpuWeights, MatchTheCpuForTheSameControlsAndRandomNumbers) {
   SKIP_WITHOUT_GPU();
-  const SmcProblem p = fleet(4, 3);
+  const SmcProblem p = fleet(GetParam().first, GetParam().second);
   SmcSettings s;
-  s.particles = 4096;
+  s.particles = p.n_aircraft() > 32 ? 1024 : 4096;
   s.iterations = 3;
   CpuBackend cpu(0);
   gpu::CudaBackend gpu_backend;
@@ -151,6 +154,8 @@ TEST(GpuBackend, WeightsMatchTheCpuForTheSameControlsAndRandomNumbers) {
     ASSERT_TRUE(cpu.resample_and_perturb(iteration).ok);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Fleets, GpuWeights, ::testing::Values(std::pair{4, 3}, std::pair{17, 17}));
 
 double plan_score(const SmcProblem& p, const BestParticle& b, int* failed) {
   std::vector<RolloutAircraft> out(static_cast<std::size_t>(p.n_aircraft()));
