@@ -1,0 +1,24 @@
+# tma-advisord on the report's TMA (the Quick start's main job, with tma-plant flying
+# config/scenarios/mixed.yaml): CPU profile, the scenario's wind model for the prediction.
+name: tma-advisord
+airport: ../airports/report_tma.yaml
+solver: ../solver/cpu.yaml
+# The prediction model's wind: the same model the mixed scenario's plant flies in.
+wind: {kind: iid, iid_sigma_mps: 2.0}
+openap_dir: ""            # empty: the built-in A320; other types get an A320 surrogate
+clock:
+  mode: realtime          # realtime | lockstep (updates on the source's frames, reproducible)
+  rate: 1.0               # K: run K times faster than real time (simulation); deadlines scale by 1/K
+  budget_fraction: 0.6    # the optimiser stops iterating at 60 % of the interval (anytime)
+  publish_fraction: 0.9   # not solved by 90 %: fallback advisories are published instead
+  phase_fraction: 0.05    # first tick 5 % of an interval after the first sample
+picture:
+  stale_after_s: 20       # two intervals: older samples are rejected, silent aircraft dropped
+dds:
+  domain: 0
+  qos_file: qos.xml
+  topics:
+    states: tma/aircraft_states
+    frames: tma/surveillance_frames
+    advisories: tma/advisories
+    status: tma/service_status

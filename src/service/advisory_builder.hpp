@@ -1,0 +1,48 @@
+#pragma once
+/// @file advisory_builder.hpp
+/// @brief Advisories from plans: a solved plan as the optimiser returned it, or a fallback
+/// (a previous plan shifted to now, or "hold heading, altitude and speed" when there is none)
+/// predicted forward with the model and the nominal wind. Adds thrust in newtons (SPEC C6)
+/// and the controller's terms (heading, altitude, speed, vertical rate for the next interval).
+#include <cstdint>
+#include <vector>
+
+#include "adapters/dds/messages.hpp"
+#include "core/mpc_controller.hpp"
+#include "core/wind_field.hpp"
+#include "traffic_picture.hpp"
+
+namespace tma::service {
+
+class AdvisoryBuilder {
+ public:
+  AdvisoryBuilder(const ModelSettings& model, std::vector<PerformanceParams> perf_table, RunwayFrame arrival_runway,
+                  const WindSettings& wind);
+
+  /// From this update's plan for the aircraft.
+  dds::AdvisoryMessage solved(const Track& t, const AircraftPlan& plan, std::uint32_t update,
+                              const UpdateResult& result) const;
+
+  /// A flagged fallback flying `controls` (H of them) from the aircraft's current state.
+  dds::AdvisoryMessage fallback(const Track& t, const std::vector<Control>& controls, dds::PlanSource source,
+                                std::uint32_t update) const;
+
+  /// H steps of "hold heading, altitude and speed": wings level, level flight, the throttle
+  /// whose thrust balances drag at the current state (clipped to idle..max).
+  std::vector<Control> hold(const Track& t) const;
+
+  const ModelSettings& model() const { return model_; }
+
+ private:
+  dds::AdvisoryMessage common(const Track& t, std::uint32_t update) const;
+  void fill_steps(dds::AdvisoryMessage& a, const Track& t, const std::vector<Control>& controls,
+                  const std::vector<AircraftState>& predicted) const;
+  const PerformanceParams& perf(const Track& t) const;
+
+  ModelSettings model_;
+  std::vector<PerformanceParams> perf_;
+  RunwayFrame arrival_rwy_;
+  WindField wind_;  ///< only its nominal part: fallback predictions use the forecast
+};
+
+} // namespace tma::service

@@ -1,0 +1,246 @@
+#include "advisory_service.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "backend_factory.hpp"
+#include "conflict_probe.hpp"
+#include "update_clock.hpp"
+#include "core/model_settings.hpp"
+
+namespace tma::service {
+
+namespace {
+
+using namespace std::chrono;
+
+/// Waits in slices so a stop request is seen within one slice.
+constexpr milliseconds kStopSlice{50};
+
+nanoseconds to_wall(double seconds_model, double rate) {
+  return duration_cast<nanoseconds>(duration<double>(seconds_model / rate));
+}
+
+}  // namespace
+
+AdvisoryService::AdvisoryService(ServiceConfig config, ServiceOptions options, StopSignal& stop,
+                                 UpdateObserver on_update)
+    : config_(std::move(config)), options_(options), stop_(stop), on_update_(std::move(on_update)),
+      types_(config_.openap_dir) {
+  const ModelSettings& model = config_.solver.model;
+  if (model.horizon > kMaxHorizon) throw std::runtime_error("mpc.horizon above the supported " + std::to_string(kMaxHorizon));
+  departure_runway_chi_rad_ = config_.airport.runway(config_.airport.departure_runway).landing_chi_rad;
+  const RunwayFrame arrival_rwy = config_.airport.runway(config_.airport.arrival_runway).frame();
+  auto controller = std::make_unique<MpcController>(model, config_.solver.smc, types_.table(), arrival_rwy, config_.wind,
+                                                    make_backend(config_.solver));
+  worker_ = std::make_unique<SolveWorker>(std::move(controller));
+  builder_ = std::make_unique<AdvisoryBuilder>(model, types_.table(), arrival_rwy, config_.wind);
+
+  picture_ = std::make_unique<TrafficPicture>(
+      config_.picture, [this](const std::string& t) { return types_.resolve(t); },
+      [](const std::string& id, RejectReason r, const std::string& detail) {
+        spdlog::warn("aircraft {}: sample rejected ({}): {} [logged once per aircraft and reason]", id,
+                     reject_reason_name(r), detail);
+      },
+      [](const std::string& id, const std::string& type, const TypeInfo& info) {
+        spdlog::warn("aircraft {}: type '{}' has no performance data, advised on a surrogate ({}): {}", id, type,
+                     info.model_type, info.reason);
+      });
+
+  const bool realtime = config_.clock.mode == ClockMode::Realtime;
+  const double wall_interval_s = config_.wall_interval_s();
+  dds::DomainSettings ds;
+  ds.domain_id = config_.dds.domain;
+  ds.qos_file = config_.dds.qos_file;
+  ds.participant_name = config_.name;
+  domain_ = std::make_unique<dds::Domain>(ds);
+  // Deadlines follow the (scaled) update interval in real time; a lockstep run is paced by
+  // its source, so no deadline applies. Readers ask for 1.5 intervals: jitter is no miss.
+  const std::optional<double> offered = realtime ? std::optional<double>(wall_interval_s) : std::nullopt;
+  const std::optional<double> requested = realtime ? std::optional<double>(1.5 * wall_interval_s) : std::nullopt;
+  advisories_ = std::make_unique<dds::Writer<dds::AdvisoryMessage>>(
+      *domain_, config_.dds.topics.advisories, dds::EndpointQos{"tma_advisories_writer", offered});
+  status_ = std::make_unique<dds::Writer<dds::StatusMessage>>(*domain_, config_.dds.topics.status,
+                                                               dds::EndpointQos{"tma_status_writer", offered});
+  dds::ReaderHandlers<dds::StateMessage> sh;
+  sh.on_sample = [this](dds::StateMessage&& m) { picture_->offer(m, steady_clock::now()); };
+  sh.on_disposed = [this](const std::string& id) { picture_->remove(id); };
+  sh.on_liveliness = [](int alive) { spdlog::info("state sources alive: {}", alive); };
+  states_ = std::make_unique<dds::Reader<dds::StateMessage>>(*domain_, config_.dds.topics.states,
+                                                              dds::EndpointQos{"tma_states_reader", requested}, sh);
+  if (!realtime) {
+    dds::ReaderHandlers<dds::FrameMessage> fh;
+    fh.on_sample = [this](dds::FrameMessage&& f) { frames_.push(std::move(f)); };
+    frame_reader_ = std::make_unique<dds::Reader<dds::FrameMessage>>(
+        *domain_, config_.dds.topics.frames, dds::EndpointQos{"tma_frames_reader", std::nullopt}, fh);
+  }
+  spdlog::info("{}: domain {}, {} clock, interval {} s at rate {} ({:.3f} s wall), backend {}, L={}, J_max={}",
+               config_.name, config_.dds.domain, realtime ? "realtime" : "lockstep", config_.interval_s(),
+               config_.clock.rate, wall_interval_s, worker_->backend_name(), config_.solver.smc.particles,
+               config_.solver.smc.iterations);
+}
+
+AdvisoryService::~AdvisoryService() {
+  // Readers first (they feed the picture), then the worker, then the writers and domain.
+  frame_reader_.reset();
+  states_.reset();
+  worker_.reset();
+  status_.reset();
+  advisories_.reset();
+  domain_.reset();
+}
+
+void AdvisoryService::run() {
+  if (config_.clock.mode == ClockMode::Realtime) run_realtime();
+  else run_lockstep();
+  spdlog::info("{}: stopped after {} updates", config_.name, updates_done_);
+}
+
+bool AdvisoryService::wait_for_first_sample() {
+  spdlog::info("waiting for aircraft states on '{}'", config_.dds.topics.states);
+  while (!stop_.requested()) {
+    if (picture_->wait_for_any(steady_clock::now() + kStopSlice)) return true;
+  }
+  return false;
+}
+
+void AdvisoryService::run_realtime() {
+  if (!wait_for_first_sample()) return;
+  const nanoseconds period = to_wall(config_.interval_s(), config_.clock.rate);
+  const nanoseconds budget = duration_cast<nanoseconds>(period * config_.clock.budget_fraction);
+  const nanoseconds publish = duration_cast<nanoseconds>(period * config_.clock.publish_fraction);
+  const nanoseconds silence = to_wall(config_.picture.stale_after_s, config_.clock.rate);
+  // Phase-locked to the first sample: a source on its own cycle (tma-plant, a radar) has just
+  // sent, so each update solves on fresh states and publishes before the next cycle.
+  UpdateClock clock(period, steady_clock::now() + duration_cast<nanoseconds>(period * config_.clock.phase_fraction));
+  while (!stop_.requested()) {
+    const UpdateClock::Tick tick = clock.next(steady_clock::now());
+    if (tick.skipped > 0) spdlog::warn("update loop fell behind: {} ticks skipped", tick.skipped);
+    missed_ticks_ = clock.skipped_total();
+    if (stop_.wait_until(tick.at)) return;
+    update(static_cast<std::uint32_t>(tick.index), picture_->take_active(tick.at, silence), tick.at + budget,
+           tick.at + publish);
+    if (options_.max_updates && updates_done_ >= *options_.max_updates) return;
+  }
+}
+
+void AdvisoryService::run_lockstep() {
+  std::optional<std::uint32_t> last;
+  spdlog::info("lockstep: waiting for frames on '{}'", config_.dds.topics.frames);
+  while (!stop_.requested()) {
+    std::optional<dds::FrameMessage> f = frames_.pop(steady_clock::now() + kStopSlice);
+    if (!f) continue;
+    if (last && f->frame <= *last) continue;  // a repeated frame: already advised
+    const SteadyTime give_up = steady_clock::now() + duration_cast<nanoseconds>(duration<double>(config_.clock.frame_wait_s));
+    bool complete = false;
+    while (!complete && !stop_.requested() && steady_clock::now() < give_up) {
+      complete = picture_->wait_for_frame(f->ids, f->time_s, std::min(give_up, steady_clock::now() + kStopSlice));
+    }
+    if (stop_.requested()) return;
+    if (!complete) spdlog::warn("frame {}: not every listed state arrived within {} s", f->frame, config_.clock.frame_wait_s);
+    update(f->frame, picture_->take_frame(f->ids, f->time_s), std::nullopt, std::nullopt);
+    last = f->frame;
+    if (options_.max_updates && updates_done_ >= *options_.max_updates) return;
+  }
+}
+
+std::vector<ActiveAircraft> AdvisoryService::controller_input(const std::vector<Track>& tracks) const {
+  std::vector<ActiveAircraft> in;
+  in.reserve(tracks.size());
+  for (const Track& t : tracks) {
+    ActiveAircraft a;
+    a.id = t.id;
+    a.role = t.role;
+    a.state = t.state;
+    a.perf_index = t.type.perf_index;
+    // A departure without a known exit bearing keeps the runway heading.
+    a.desired_bearing_rad = std::isnan(t.intent.desired_bearing_rad) ? departure_runway_chi_rad_ : t.intent.desired_bearing_rad;
+    if (std::isfinite(t.intent.target_alt_m)) a.target_alt_m = t.intent.target_alt_m;
+    if (std::isfinite(t.intent.target_tas_mps)) a.target_tas_mps = t.intent.target_tas_mps;
+    in.push_back(a);
+  }
+  return in;
+}
+
+void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& all_tracks,
+                             std::optional<SteadyTime> budget_end, std::optional<SteadyTime> publish_by) {
+  const SteadyTime started = steady_clock::now();
+  // The problem holds at most kMaxAircraft; the rest (first seen last) are advised to hold.
+  const std::size_t n_solved = std::min<std::size_t>(all_tracks.size(), static_cast<std::size_t>(kMaxAircraft));
+  if (all_tracks.size() > n_solved) {
+    spdlog::warn("update {}: {} aircraft, the optimiser takes {}: the rest get hold advisories", k, all_tracks.size(),
+                 kMaxAircraft);
+  }
+  const std::vector<Track> tracks(all_tracks.begin(), all_tracks.begin() + static_cast<long>(n_solved));
+
+  std::optional<SolveOutcome> out;
+  if (worker_->submit(SolveJob{k, controller_input(tracks), budget_end})) {
+    warned_busy_ = false;
+    out = worker_->wait(k, publish_by);
+    if (!out) spdlog::warn("update {}: solve not done by the publication deadline: fallback advisories", k);
+    else if (!out->result.status.ok) spdlog::warn("update {}: solve failed ({}): fallback advisories", k, out->result.status.reason);
+  } else if (!warned_busy_) {
+    spdlog::warn("update {}: the previous solve is still running: fallback advisories until it ends", k);
+    warned_busy_ = true;
+  }
+  const bool solved = out && out->result.status.ok && out->result.plans.size() == tracks.size();
+
+  std::vector<dds::AdvisoryMessage> advisories;
+  dds::StatusMessage status;
+  for (std::size_t i = 0; i < all_tracks.size(); ++i) {
+    const Track& t = all_tracks[i];
+    if (solved && i < n_solved) {
+      const AircraftPlan& plan = out->result.plans[i];
+      advisories.push_back(builder_->solved(t, plan, k, out->result));
+      plans_.record(t.id, k, plan.controls);
+      continue;
+    }
+    std::optional<std::vector<Control>> shifted = plans_.shifted(t.id, k);
+    advisories.push_back(shifted ? builder_->fallback(t, *shifted, dds::PlanSource::Shifted, k)
+                                 : builder_->fallback(t, builder_->hold(t), dds::PlanSource::Hold, k));
+    ++status.fallback_advisories;
+  }
+  status.predicted_conflicts = mark_predicted_conflicts(advisories, config_.solver.model.separation);
+  publish(advisories);
+
+  std::vector<std::string> ids;
+  for (const Track& t : all_tracks) ids.push_back(t.id);
+  plans_.keep_only(ids);
+  for (const std::string& gone : advised_) {
+    if (std::find(ids.begin(), ids.end(), gone) == ids.end()) advisories_->dispose(gone);
+  }
+  advised_ = ids;
+
+  status.service = config_.name.substr(0, dds::IdlBounds::id_chars);
+  status.update = k;
+  for (const Track& t : all_tracks) status.picture_time_s = std::max(status.picture_time_s, t.time_s);
+  status.solve_ms = out ? out->result.solve_ms : duration<double, std::milli>(steady_clock::now() - started).count();
+  status.budget_ms = budget_end ? duration<double, std::milli>(*budget_end - started).count() : 0.0;
+  status.iterations = out ? out->result.iterations_done : 0;
+  status.stopped_early = out && out->result.stopped_early;
+  status.deadline_met = solved && (!publish_by || steady_clock::now() <= *publish_by);
+  status.backend = worker_->backend_name();
+  status.active_aircraft = static_cast<int>(all_tracks.size());
+  status.advisories = static_cast<int>(advisories.size());
+  status.infeasible_aircraft = solved ? out->result.infeasible_aircraft : 0;
+  status.surrogate_aircraft = static_cast<int>(
+      std::count_if(all_tracks.begin(), all_tracks.end(), [](const Track& t) { return t.type.surrogate; }));
+  status.missed_ticks = static_cast<std::uint32_t>(missed_ticks_);
+  const auto r = picture_->rejections();
+  status.rejected = dds::RejectionCounts{r[0], r[1], r[2], r[3], r[4], r[5]};
+  const dds::WriteResult w = status_->write(status);
+  if (!w.ok) spdlog::error("update {}: status not published: {}", k, w.error);
+  ++updates_done_;
+  if (on_update_) on_update_(status);
+}
+
+void AdvisoryService::publish(std::vector<dds::AdvisoryMessage>& advisories) {
+  for (const dds::AdvisoryMessage& a : advisories) {
+    const dds::WriteResult w = advisories_->write(a);
+    if (!w.ok) spdlog::error("advisory for {} not published: {}", a.id, w.error);
+  }
+}
+
+} // namespace tma::service

@@ -1,0 +1,76 @@
+#include "service_config.hpp"
+
+#include <filesystem>
+
+#include "adapters/config/airport_config.hpp"
+#include "adapters/config/config_node.hpp"
+#include "adapters/config/wind_config.hpp"
+
+namespace tma::service {
+
+namespace {
+
+std::string relative_to(const std::string& file, const std::string& target) {
+  if (target.empty() || std::filesystem::path(target).is_absolute()) return target;
+  return (std::filesystem::path(file).parent_path() / target).lexically_normal().string();
+}
+
+ClockSettings read_clock(config::ConfigNode n) {
+  ClockSettings c;
+  c.mode = n.text("mode", "realtime", {"realtime", "lockstep"}) == "lockstep" ? ClockMode::Lockstep : ClockMode::Realtime;
+  c.rate = n.number("rate", c.rate, 0.01, 1000.0);
+  c.budget_fraction = n.number("budget_fraction", c.budget_fraction, 0.001, 0.95);
+  c.publish_fraction = n.number("publish_fraction", c.publish_fraction, 0.002, 0.99);
+  c.phase_fraction = n.number("phase_fraction", c.phase_fraction, 0.0, 0.5);
+  c.frame_wait_s = n.number("frame_wait_s", c.frame_wait_s, 0.1, 3600.0);
+  if (c.publish_fraction <= c.budget_fraction) {
+    throw config::ConfigError(n.file(), n.key_path("publish_fraction"),
+                              "must be above budget_fraction (" + std::to_string(c.budget_fraction) + ")");
+  }
+  n.finish();
+  return c;
+}
+
+PictureSettings read_picture(config::ConfigNode n, double interval_s) {
+  PictureSettings p;
+  p.stale_after_s = n.number("stale_after_s", 2.0 * interval_s, 0.1, 3600.0);
+  n.finish();
+  return p;
+}
+
+DdsSettings read_dds(config::ConfigNode n, const std::string& file) {
+  DdsSettings d;
+  d.domain = static_cast<int>(n.integer("domain", 0, 0, 232));
+  d.qos_file = relative_to(file, n.required_text("qos_file"));
+  config::ConfigNode t = n.child("topics");
+  d.topics.states = t.text("states", d.topics.states);
+  d.topics.frames = t.text("frames", d.topics.frames);
+  d.topics.advisories = t.text("advisories", d.topics.advisories);
+  d.topics.status = t.text("status", d.topics.status);
+  t.finish();
+  n.finish();
+  return d;
+}
+
+}  // namespace
+
+ServiceConfig load_service_config(const std::string& path) {
+  config::ConfigNode root = config::ConfigNode::load_file(path);
+  ServiceConfig c;
+  c.file = path;
+  c.name = root.text("name", c.name);
+  c.airport = config::load_airport_config(relative_to(path, root.required_text("airport")));
+  c.solver_path = relative_to(path, root.required_text("solver"));
+  c.solver = config::load_solver_config(c.solver_path);
+  // The prediction model's TMA is the airport's, as in tma-sim.
+  c.solver.model.tma_radius_m = c.airport.tma_radius_m;
+  c.wind = config::read_wind_settings(root.child("wind"));
+  c.openap_dir = relative_to(path, root.text("openap_dir", ""));
+  c.clock = read_clock(root.child("clock"));
+  c.picture = read_picture(root.child("picture"), c.interval_s());
+  c.dds = read_dds(root.child("dds"), path);
+  root.finish();
+  return c;
+}
+
+} // namespace tma::service

@@ -1,0 +1,106 @@
+#pragma once
+/// @file traffic_picture.hpp
+/// @brief The latest valid state of every aircraft (issue 5, ARCHITECTURE decision 7).
+/// Samples arrive on the DDS reader's thread and are validated here: bad values, time going
+/// backwards, samples older than the staleness limit and an id that changes callsign are
+/// rejected and counted per reason, and logged once per aircraft and reason; an unknown type
+/// gets a flagged surrogate. The update loop takes the active aircraft from its own thread.
+#include <array>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "adapters/dds/messages.hpp"
+#include "aircraft_types.hpp"
+#include "sample_validation.hpp"
+
+namespace tma::service {
+
+using SteadyClock = std::chrono::steady_clock;
+using SteadyTime = SteadyClock::time_point;
+
+struct PictureSettings {
+  /// A sample older than the newest one in the picture by more than this (source seconds)
+  /// is stale; an aircraft not heard from for this long (wall time, scaled by 1/K) leaves
+  /// the active set.
+  double stale_after_s = 20.0;
+  SampleLimits limits;
+};
+
+/// What the picture keeps of one aircraft.
+struct Track {
+  std::string id;
+  std::string callsign;
+  std::string icao_type;
+  Role role = Role::Arrival;
+  double time_s = 0;
+  AircraftState state;
+  dds::FlightIntent intent;
+  TypeInfo type;
+  std::uint64_t order = 0;          ///< first-seen order: the controller's input order
+  SteadyTime received_at;
+  bool rejected_since_taken = false; ///< a sample was rejected since the last update took it
+};
+
+class TrafficPicture {
+ public:
+  using TypeResolver = std::function<TypeInfo(const std::string& icao_type)>;
+  /// Called (under the picture's lock: keep it short) the first time an aircraft has a
+  /// sample rejected for a reason, and the first time it is seen on a surrogate type.
+  using RejectionLog = std::function<void(const std::string& id, RejectReason, const std::string& detail)>;
+  using SurrogateLog = std::function<void(const std::string& id, const std::string& icao_type, const TypeInfo&)>;
+
+  TrafficPicture(PictureSettings settings, TypeResolver resolve, RejectionLog on_rejection = {},
+                 SurrogateLog on_surrogate = {});
+
+  /// Validates and keeps a sample; returns the reason when it is rejected. Thread-safe.
+  std::optional<RejectReason> offer(const dds::StateMessage& m, SteadyTime received_at);
+
+  /// The source says the aircraft is gone (DDS disposal): it leaves the picture at once.
+  void remove(const std::string& id);
+
+  /// Aircraft heard within `max_silence` of `now`, in first-seen order; clears their
+  /// rejected-since flags. Aircraft silent for much longer are forgotten.
+  std::vector<Track> take_active(SteadyTime now, std::chrono::nanoseconds max_silence);
+
+  /// Lockstep: the tracks of `ids` in that order, each with a sample at `time_s` (tracks
+  /// missing or at another time are left out). Clears their rejected-since flags.
+  std::vector<Track> take_frame(const std::vector<std::string>& ids, double time_s);
+
+  /// Waits until every id has a sample at `time_s`, or `until`; returns whether all did.
+  bool wait_for_frame(const std::vector<std::string>& ids, double time_s, SteadyTime until);
+  /// Waits until any sample has been accepted, or `until`.
+  bool wait_for_any(SteadyTime until);
+
+  /// Rejections since start, indexed by RejectReason.
+  std::array<std::uint32_t, kRejectReasons> rejections() const;
+  std::size_t size() const;
+
+ private:
+  std::optional<Rejection> check_history(const dds::StateMessage& m, const Track* t) const;
+  void reject(const std::string& id, const Rejection& r);
+  bool frame_complete(const std::vector<std::string>& ids, double time_s) const;
+
+  PictureSettings settings_;
+  TypeResolver resolve_;
+  RejectionLog on_rejection_;
+  SurrogateLog on_surrogate_;
+
+  mutable std::mutex mutex_;
+  std::condition_variable accepted_;
+  std::map<std::string, Track> tracks_;
+  std::array<std::uint32_t, kRejectReasons> rejections_{};
+  std::set<std::pair<std::string, int>> logged_;  ///< (id, reason) already logged
+  std::map<std::string, TypeInfo> types_;         ///< resolution per ICAO type
+  std::uint64_t next_order_ = 0;
+  std::optional<double> newest_time_s_;
+};
+
+} // namespace tma::service

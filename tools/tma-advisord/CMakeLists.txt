@@ -1,0 +1,7 @@
+if(NOT TMA_DDS)
+  return()
+endif()
+find_package(CLI11 REQUIRED)
+add_executable(tma-advisord main.cpp update_line.cpp)
+target_compile_options(tma-advisord PRIVATE ${TMA_WARNINGS})
+target_link_libraries(tma-advisord PRIVATE tma_service CLI11::CLI11)
