@@ -12,13 +12,27 @@
   dead service within about a second whatever the update interval; a live process whose
   loop has stalled is caught instead by the per-aircraft Deadline.
 
-  Transports are Fast DDS's defaults (UDPv4 and shared memory), which work on loopback.
+  Transport: UDPv4 only (Fast DDS's default UDP transport and default discovery, which work on
+  loopback and with any display that keeps the defaults). Shared memory is left out on
+  purpose: after a service is killed (SIGKILL, a crash), its peers keep writing into its
+  stale shared-memory port until its participant lease expires, so a restarted service got
+  no states for that long (3.3 s measured with the 3 s lease below; 20 s with the default
+  lease), against about 0.2 s over UDP. At these data rates UDP costs nothing that matters.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>tma_udp</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
+
     <participant profile_name="tma_participant">
       <rtps>
         <name>tma</name>
+        <userTransports><transport_id>tma_udp</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <discovery_config>
             <!-- A killed peer is forgotten after 3 s rather than the 20 s default, so a restarted
@@ -30,14 +44,16 @@
       </rtps>
     </participant>
 
-    <!-- Aircraft states: the latest few per aircraft; a late joiner waits for the next sample. -->
+    <!-- Aircraft states: the latest per aircraft, kept for late joiners, so a (re)started
+         service has the whole picture as soon as it matches the source, not one source
+         cycle later. -->
     <data_writer profile_name="tma_states_writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration><sec>1</sec></lease_duration>
@@ -51,7 +67,7 @@
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration><sec>1</sec></lease_duration>

@@ -1,0 +1,64 @@
+// Service config: the shipped file loads with the solver's interval and the airport's TMA;
+// a misspelt key or a value out of range names the file, the key and what is allowed.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "adapters/config/config_error.hpp"
+#include "service/service_config.hpp"
+
+namespace tma::service {
+namespace {
+
+std::string source(const std::string& rel) { return std::string(TMA_SOURCE_DIR) + "/" + rel; }
+
+TEST(ServiceConfig, TheShippedConfigLoads) {
+  const ServiceConfig c = load_service_config(source("config/service/advisord.yaml"));
+  EXPECT_EQ(c.clock.mode, ClockMode::Realtime);
+  EXPECT_DOUBLE_EQ(c.interval_s(), 10.0);
+  EXPECT_FLOAT_EQ(c.solver.model.tma_radius_m, 30000.0f);
+  EXPECT_EQ(c.solver.name, "cpu");
+  EXPECT_EQ(c.wind.kind, WindKind::IidGaussian);
+  EXPECT_EQ(c.dds.qos_file, source("config/service/qos.xml"));
+  EXPECT_EQ(c.dds.topics.advisories, "tma/advisories");
+  EXPECT_DOUBLE_EQ(c.picture.stale_after_s, 20.0);
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string base() {
+  return "airport: " + source("config/airports/report_tma.yaml") + "\nsolver: " + source("config/service/test/solver.yaml") +
+         "\ndds: {qos_file: " + source("config/service/qos.xml") + "}\n";
+}
+
+TEST(ServiceConfig, AMisspeltKeyNamesFileAndKey) {
+  const std::string path = write_temp("svc_typo.yaml", base() + "clock: {rate: 2, budget_fracton: 0.5}\n");
+  try {
+    load_service_config(path);
+    FAIL() << "no error";
+  } catch (const config::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find("budget_fracton"), std::string::npos) << what;
+  }
+}
+
+TEST(ServiceConfig, OutOfRangeAndInconsistentValuesAreRejected) {
+  const std::string rate = write_temp("svc_rate.yaml", base() + "clock: {rate: 0}\n");
+  EXPECT_THROW(load_service_config(rate), config::ConfigError);
+  const std::string order = write_temp("svc_order.yaml", base() + "clock: {budget_fraction: 0.8, publish_fraction: 0.7}\n");
+  try {
+    load_service_config(order);
+    FAIL() << "no error";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("clock.publish_fraction"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace tma::service
