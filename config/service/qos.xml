@@ -12,6 +12,10 @@
   dead service within about a second whatever the update interval; a live process whose
   loop has stalled is caught instead by the per-aircraft Deadline.
 
+  Resource limits: Fast DDS keeps at most 10 instances by default, which would refuse the
+  11th aircraft; the keyed topics (states, advisories) allow 1,000 aircraft at once, and
+  writers unregister an aircraft when they dispose it, so a day's traffic does not pile up.
+
   Transport: UDPv4 only (Fast DDS's default UDP transport and default discovery, which work on
   loopback and with any display that keeps the defaults). Shared memory is left out on
   purpose: after a service is killed (SIGKILL, a crash), its peers keep writing into its
@@ -50,6 +54,11 @@
     <data_writer profile_name="tma_states_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>1000</max_samples>
+          <max_instances>1000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+        </resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -64,6 +73,11 @@
     <data_reader profile_name="tma_states_reader">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>4000</max_samples>
+          <max_instances>1000</max_instances>
+          <max_samples_per_instance>4</max_samples_per_instance>
+        </resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -109,6 +123,11 @@
     <data_writer profile_name="tma_advisories_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>1000</max_samples>
+          <max_instances>1000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+        </resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -123,6 +142,11 @@
     <data_reader profile_name="tma_advisories_reader">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>1000</max_samples>
+          <max_instances>1000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+        </resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>

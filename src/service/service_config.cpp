@@ -54,16 +54,20 @@ DdsSettings read_dds(config::ConfigNode n, const std::string& file) {
 
 }  // namespace
 
+void use_solver_profile(ServiceConfig& c, const std::string& solver_path) {
+  c.solver_path = solver_path;
+  c.solver = config::load_solver_config(solver_path);
+  // The prediction model's TMA is the airport's, as in tma-sim.
+  c.solver.model.tma_radius_m = c.airport.tma_radius_m;
+}
+
 ServiceConfig load_service_config(const std::string& path) {
   config::ConfigNode root = config::ConfigNode::load_file(path);
   ServiceConfig c;
   c.file = path;
   c.name = root.text("name", c.name);
   c.airport = config::load_airport_config(relative_to(path, root.required_text("airport")));
-  c.solver_path = relative_to(path, root.required_text("solver"));
-  c.solver = config::load_solver_config(c.solver_path);
-  // The prediction model's TMA is the airport's, as in tma-sim.
-  c.solver.model.tma_radius_m = c.airport.tma_radius_m;
+  use_solver_profile(c, relative_to(path, root.required_text("solver")));
   c.wind = config::read_wind_settings(root.child("wind"));
   c.openap_dir = relative_to(path, root.text("openap_dir", ""));
   c.clock = read_clock(root.child("clock"));

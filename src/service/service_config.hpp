@@ -74,4 +74,7 @@ struct ServiceConfig {
 /// Reads a service file; throws config::ConfigError naming the file and key.
 ServiceConfig load_service_config(const std::string& path);
 
+/// Replaces the solver profile (a command-line override), keeping the airport's TMA radius.
+void use_solver_profile(ServiceConfig& config, const std::string& solver_path);
+
 } // namespace tma::service

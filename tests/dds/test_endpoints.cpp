@@ -109,5 +109,28 @@ TEST(DdsEndpoints, ReaderSeesAWriterGoAway) {
   EXPECT_TRUE(alive.wait_until([](const std::vector<int>& v) { return !v.empty() && v.back() == 0; }, 5s));
 }
 
+TEST(DdsEndpoints, ADaysTrafficDoesNotExhaustTheInstanceLimits) {
+  // More aircraft than the profile's 1,000 instances pass one at a time, each disposed when
+  // it leaves: writer and reader must both reclaim them (Fast DDS's default limit is 10).
+  Domain d(domain(115));
+  Inbox<std::string> got;
+  ReaderHandlers<StateMessage> h;
+  h.on_sample = [&](StateMessage&& m) { got.push(m.id); };
+  Reader<StateMessage> reader(d, "tma/test/day", EndpointQos{"tma_states_reader", std::nullopt}, h);
+  Writer<StateMessage> writer(d, "tma/test/day", EndpointQos{"tma_states_writer", std::nullopt});
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  constexpr int kAircraft = 1500;
+  for (int i = 0; i < kAircraft; ++i) {
+    const std::string id = "AC" + std::to_string(i);
+    const WriteResult w = writer.write(state(id, i));
+    ASSERT_TRUE(w.ok) << id << ": " << w.error;
+    ASSERT_TRUE(writer.dispose(id).ok) << id;
+    if (i % 100 == 99) {
+      ASSERT_TRUE(got.wait_for_count(static_cast<std::size_t>(i + 1), 10s)) << got.items().size();
+    }
+  }
+  EXPECT_TRUE(got.wait_for_count(kAircraft, 10s)) << got.items().size();
+}
+
 }  // namespace
 }  // namespace tma::dds

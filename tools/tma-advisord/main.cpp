@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   std::optional<int> domain, particles, iterations, threads;
   std::optional<double> rate, budget_fraction, publish_fraction;
   std::optional<std::uint64_t> seed, max_updates;
-  std::optional<std::string> backend;
+  std::optional<std::string> backend, solver;
   bool lockstep = false, quiet = false;
   std::string log_level = "info";
   app.add_option("config", config_path, "service YAML (config/service/*.yaml)")->required()->check(CLI::ExistingFile);
@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   app.add_flag("--lockstep", lockstep, "update on the source's frames, no time budget (reproducible)");
   app.add_option("--budget-fraction", budget_fraction, "optimiser budget, fraction of the interval")->check(CLI::Range(0.001, 0.95));
   app.add_option("--publish-fraction", publish_fraction, "publication deadline, fraction of the interval")->check(CLI::Range(0.002, 0.99));
+  app.add_option("--solver", solver, "solver profile YAML (overrides the config's)")->check(CLI::ExistingFile);
   app.add_option("--backend", backend, "auto | cpu | cuda (overrides the solver profile)");
   app.add_option("--particles", particles, "particles L (overrides the profile)")->check(CLI::Range(2, 1 << 22));
   app.add_option("--iterations", iterations, "iterations J_max (overrides the profile)")->check(CLI::Range(1, 10000));
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
 
   try {
     ServiceConfig config = load_service_config(config_path);
+    if (solver) use_solver_profile(config, *solver);
     if (domain) config.dds.domain = *domain;
     if (rate) config.clock.rate = *rate;
     if (lockstep) config.clock.mode = ClockMode::Lockstep;

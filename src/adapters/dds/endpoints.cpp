@@ -148,6 +148,9 @@ WriteResult Writer<Message>::dispose(const std::string& id) {
   if (impl_->writer->dispose(&sample, fdds::HANDLE_NIL) != ReturnCode_t::RETCODE_OK) {
     return {false, "DataWriter::dispose refused instance '" + id + "'"};
   }
+  // Unregistered too, so the writer frees the instance (its resource limits count every
+  // instance it still knows, disposed or not).
+  impl_->writer->unregister_instance(&sample, fdds::HANDLE_NIL);
   return {};
 }
 

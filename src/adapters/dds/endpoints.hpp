@@ -42,7 +42,8 @@ class Writer {
   Writer& operator=(const Writer&) = delete;
 
   WriteResult write(const Message& m);
-  /// Tells readers that the instance with this id is gone (keyed messages: state, advisory).
+  /// Tells readers that the instance with this id is gone (keyed messages: state, advisory),
+  /// and frees it in the writer.
   WriteResult dispose(const std::string& id);
 
   int matched_readers() const;
