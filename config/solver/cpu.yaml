@@ -22,3 +22,7 @@ model:
   # (src/core/costs/approach_speed.hpp); solver/report.yaml keeps the report's table.
   weights:
     arrival: {heading: 0.25, descent: 0.45, fuel: 0.10, approach_speed: 0.20}
+  # Plans sat at exactly 3 NM and the plant's own wind closed the gap now and then (one
+  # loss in 10 seeds of the mixed scenario); a 0.25 NM planning buffer removed it and saved
+  # fuel. The plant and every report measure the 3 NM minimum itself.
+  separation: {planning_buffer_nm: 0.25}

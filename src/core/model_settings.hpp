@@ -24,6 +24,11 @@ struct EnvelopeLimits {
 struct SeparationMinima {
   real horizontal_m = 5556.0f;  ///< 3 NM = 2 P_r
   real vertical_m = 304.8f;     ///< 1,000 ft = 2 P_h
+  /// Added to the horizontal minimum in the optimiser's predictions only (the plant and
+  /// every report use the minimum itself). The predictions sample only SampleSchedule(J)
+  /// winds, so plans sit right at the minimum and the true wind's tail can close it; a
+  /// buffer, as controllers keep one, covers that. 0 is the report's formulation.
+  real planning_buffer_m = 0.0f;
 };
 
 /// Landing envelope in the arrival runway's frame (SPEC E6, report eqs TO_init).

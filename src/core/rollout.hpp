@@ -130,11 +130,12 @@ TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls
     }
     // Binary constraints among aircraft still flying at this step (report eq. avoidance):
     // a loss zeroes both aircraft's weights.
+    const SeparationMinima planning = planning_minima(pv.model.separation);
     for (int i = 0; i < n; ++i) {
       if (landed_before[i]) continue;
       for (int j = i + 1; j < n; ++j) {
         if (landed_before[j]) continue;
-        if (!separated(pv.model.separation, s[i], s[j])) {
+        if (!separated(planning, s[i], s[j])) {
           out[i].violations |= kViolSeparation;
           out[j].violations |= kViolSeparation;
         }

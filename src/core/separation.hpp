@@ -19,6 +19,14 @@ TMA_HD inline bool separated(const SeparationMinima& m, const AircraftState& a,
          std::fabs(a.z_m - b.z_m) >= m.vertical_m;
 }
 
+/// The minima the optimiser plans with: the horizontal minimum plus the planning buffer.
+TMA_HD inline SeparationMinima planning_minima(const SeparationMinima& m) {
+  SeparationMinima p = m;
+  p.horizontal_m += m.planning_buffer_m;
+  p.planning_buffer_m = 0.0f;
+  return p;
+}
+
 /// Horizontal distance (m).
 TMA_HD inline real horizontal_distance_m(const AircraftState& a, const AircraftState& b) {
   const real dx = a.x_m - b.x_m;

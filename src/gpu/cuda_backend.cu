@@ -139,6 +139,7 @@ __global__ void evaluate_lanes_kernel(ProblemView pv, const Control* controls, i
     TermSums sums{};
     RolloutAircraft out{0.0f, 0u, 0};
     bool landed_before = false;
+    const SeparationMinima planning = planning_minima(pv.model.separation);
     for (int k = 0; k < h; ++k) {
       if (k == 0) wind_begin(pv.wind, rng, ws);
       else wind_advance(pv.wind, rng, ws);
@@ -152,7 +153,7 @@ __global__ void evaluate_lanes_kernel(ProblemView pv, const Control* controls, i
         other.y_m = __shfl_sync(0xffffffffu, st.y_m, src);
         other.z_m = __shfl_sync(0xffffffffu, st.z_m, src);
         const int other_landed = __shfl_sync(0xffffffffu, landed_before ? 1 : 0, src);
-        if (j != i && !landed_before && other_landed == 0 && !separated(pv.model.separation, st, other)) {
+        if (j != i && !landed_before && other_landed == 0 && !separated(planning, st, other)) {
           out.violations |= kViolSeparation;
         }
       }

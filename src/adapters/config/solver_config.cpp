@@ -28,6 +28,7 @@ void read_envelope(ConfigNode n, EnvelopeLimits& e) {
 void read_separation(ConfigNode n, SeparationMinima& s) {
   s.horizontal_m = static_cast<real>(n.number("horizontal_nm", s.horizontal_m / kNmToM, 0.5, 20)) * kNmToM;
   s.vertical_m = static_cast<real>(n.number("vertical_ft", s.vertical_m / kFtToM, 100, 5000)) * kFtToM;
+  s.planning_buffer_m = static_cast<real>(n.number("planning_buffer_nm", s.planning_buffer_m / kNmToM, 0, 5)) * kNmToM;
   n.finish();
 }
 
