@@ -4,7 +4,7 @@
 name: head-on
 airport: ../airports/report_tma.yaml
 solver: ../solver/cpu.yaml
-max_steps: 40
+max_steps: 80
 wind: {kind: iid, iid_sigma_mps: 2.0}
 aircraft:
   - id: WEST

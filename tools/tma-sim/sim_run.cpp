@@ -57,8 +57,19 @@ void merge(SimResult& total, SimResult&& part) {
 
 }  // namespace
 
-SimResult simulate(const SimOptions& o, std::ostream* progress, std::string* backend_name) {
-  performance::PerformanceCatalog types(o.openap_dir);
+namespace {
+
+/// The configs of a run and the aircraft types they name.
+struct LoadedRun {
+  std::unique_ptr<performance::PerformanceCatalog> types;
+  config::ScenarioConfig scenario;
+  config::SolverConfig solver;
+};
+
+LoadedRun load_run(const SimOptions& o) {
+  LoadedRun run;
+  run.types = std::make_unique<performance::PerformanceCatalog>(o.openap_dir);
+  performance::PerformanceCatalog& types = *run.types;
   auto resolve = [&](const std::string& t) {
     const performance::TypeResolution r = types.resolve(t);
     if (r.surrogate) spdlog::warn("type {}: flown on a surrogate ({}): {}", t, r.model_type, r.reason);
@@ -68,8 +79,16 @@ SimResult simulate(const SimOptions& o, std::ostream* progress, std::string* bac
   // The scenario names its default solver profile; the profile's glide angle sets arrival
   // entry heights, so the scenario is read again with the profile's model.
   const config::ScenarioConfig first = config::load_scenario_config(o.scenario_path, ModelSettings{}, resolve, lookup);
-  const config::SolverConfig solver = load_solver(o, first.solver_path);
-  const config::ScenarioConfig sc = config::load_scenario_config(o.scenario_path, solver.model, resolve, lookup);
+  run.solver = load_solver(o, first.solver_path);
+  run.scenario = config::load_scenario_config(o.scenario_path, run.solver.model, resolve, lookup);
+  return run;
+}
+
+SimResult simulate_loaded(const SimOptions& o, const LoadedRun& run_cfg, std::ostream* progress,
+                          std::string* backend_name) {
+  const performance::PerformanceCatalog& types = *run_cfg.types;
+  const config::SolverConfig& solver = run_cfg.solver;
+  const config::ScenarioConfig& sc = run_cfg.scenario;
   ModelSettings model = solver.model;
   model.tma_radius_m = sc.airport.tma_radius_m;
   PlantSettings plant;
@@ -109,19 +128,18 @@ SimResult simulate(const SimOptions& o, std::ostream* progress, std::string* bac
   return total;
 }
 
-int run_sim(const SimOptions& o, std::ostream& out) {
-  performance::PerformanceCatalog types(o.openap_dir);
-  auto resolve = [&](const std::string& t) {
-    const performance::TypeResolution r = types.resolve(t);
-    if (r.surrogate) spdlog::warn("type {}: flown on a surrogate ({}): {}", t, r.model_type, r.reason);
-    return r.index;
-  };
-  auto lookup = [&](int i) -> const PerformanceParams& { return types.table().at(static_cast<std::size_t>(i)); };
-  const config::ScenarioConfig sc = config::load_scenario_config(o.scenario_path, ModelSettings{}, resolve, lookup);
-  const config::SolverConfig solver = load_solver(o, sc.solver_path);
+}  // namespace
 
+SimResult simulate(const SimOptions& o, std::ostream* progress, std::string* backend_name) {
+  return simulate_loaded(o, load_run(o), progress, backend_name);
+}
+
+int run_sim(const SimOptions& o, std::ostream& out) {
+  const LoadedRun run = load_run(o);
+  const config::ScenarioConfig& sc = run.scenario;
+  const config::SolverConfig& solver = run.solver;
   std::string backend;
-  const SimResult r = simulate(o, o.quiet ? nullptr : &out, &backend);
+  const SimResult r = simulate_loaded(o, run, o.quiet ? nullptr : &out, &backend);
   output::RunInfo info;
   info.scenario = sc.scenario.name;
   info.airport = sc.airport.name;
