@@ -1,19 +1,26 @@
 #!/usr/bin/env bash
 # The Quick start's main job: tma-advisord and tma-plant on config/scenarios/mixed.yaml, over
-# DDS on loopback, CPU backend, with the clock accelerated RATE times (default 20: a 10 s
-# update interval takes 0.5 s). tma-plant prints one line per update (active aircraft, the
-# service's solve time, deadline met, predicted conflicts) and the final summary (landed,
-# exited, fuel, minimum separation); tma-advisord's own log goes to $OUT_DIR/advisord.log.
+# DDS on loopback, CPU backend, with the clock accelerated RATE times (default 10: each 10 s
+# update interval takes 1 s, of which the optimiser may use 0.6 s). tma-plant prints one line
+# per update (active aircraft, the service's solve time, deadline met, predicted conflicts)
+# and the final summary (landed, exited, fuel, minimum separation); tma-advisord's own
+# per-update lines and log go to $OUT_DIR/advisord.log.
 #
-#   scripts/demo.sh                 # binaries from ./build
-#   BUILD_DIR=build-dds RATE=10 scripts/demo.sh
+# The solver profile is config/solver/test.yaml (L=256, J_max=16): on 2 shared cores the run
+# takes about 3.5 minutes (about 210 updates), with every deadline met and all 20 aircraft
+# landed or gone. config/solver/cpu.yaml (L=512, J_max=30, about 400 ms an update) needs
+# RATE=5 or less to finish its iterations, and so about 7 minutes.
+#
+#   scripts/demo.sh                                   # binaries from ./build
+#   BUILD_DIR=build-dds scripts/demo.sh
+#   RATE=5 SOLVER=config/solver/cpu.yaml scripts/demo.sh
 #
 # Exit code: tma-plant's (0 when every aircraft landed or left with no separation loss).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 build="${BUILD_DIR:-build}"
-rate="${RATE:-20}"
+rate="${RATE:-10}"
 solver="${SOLVER:-config/solver/test.yaml}"
 domain="${DDS_DOMAIN:-42}"
 out="${OUT_DIR:-out/demo}"

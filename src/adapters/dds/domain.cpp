@@ -1,9 +1,11 @@
 #include "domain.hpp"
 
+#include <regex>
 #include <stdexcept>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/log/Log.hpp>
 
 #include "domain_impl.hpp"
 
@@ -12,11 +14,24 @@ namespace tma::dds {
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
+namespace {
+
+/// Fast DDS 2.9 logs "Could not set (the) next deadline in the history" as an error when a
+/// deadline timer fires for an instance that was just disposed and unregistered (an aircraft
+/// that landed): bookkeeping noise, no sample is lost (tests/service checks every advisory).
+/// The filter keeps every other message. Process-wide; setting it again is harmless.
+void filter_deadline_bookkeeping_noise() {
+  fdds::Log::SetErrorStringFilter(std::regex("^(?!Could not set (the )?next deadline in the history)"));
+}
+
+}  // namespace
+
 Domain::Domain(const DomainSettings& settings) : settings_(settings), impl_(std::make_unique<Impl>()) {
   if (settings.domain_id < 0 || settings.domain_id > 232) {
     throw std::runtime_error("dds: domain id " + std::to_string(settings.domain_id) + " outside 0..232");
   }
   if (settings.qos_file.empty()) throw std::runtime_error("dds: no QoS profile file given");
+  filter_deadline_bookkeeping_noise();
   fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
   // Loaded explicitly: Fast DDS 2.9 applies XML defaults only after load_profiles() and
   // merely logs a bad file, so a typo would silently leave every default in place.
