@@ -7,13 +7,13 @@
 # per-update lines and log go to $OUT_DIR/advisord.log.
 #
 # The solver profile is config/solver/test.yaml (L=256, J_max=16): on 2 shared cores the run
-# takes about 3.5 minutes (about 210 updates), with every deadline met and all 20 aircraft
-# landed or gone. config/solver/cpu.yaml (L=512, J_max=30, about 400 ms an update) needs
-# RATE=5 or less to finish its iterations, and so about 7 minutes.
+# took 3.5 minutes (207 updates), every deadline met, all 20 aircraft landed or gone, no
+# separation loss. config/solver/cpu.yaml (L=512, J_max=30) costs about four times as much
+# per update; at RATE=10 its 0.6 s budget would often stop it early, so give it a slower clock.
 #
 #   scripts/demo.sh                                   # binaries from ./build
 #   BUILD_DIR=build-dds scripts/demo.sh
-#   RATE=5 SOLVER=config/solver/cpu.yaml scripts/demo.sh
+#   RATE=4 SOLVER=config/solver/cpu.yaml scripts/demo.sh
 #
 # Exit code: tma-plant's (0 when every aircraft landed or left with no separation loss).
 set -euo pipefail
@@ -46,7 +46,7 @@ stop_advisord() {
 trap stop_advisord EXIT
 
 rc=0
-"$plant" config/scenarios/mixed.yaml --domain "$domain" --rate "$rate" --out "$out" || rc=$?
+"$plant" config/scenarios/mixed.yaml --solver "$solver" --domain "$domain" --rate "$rate" --out "$out" || rc=$?
 stop_advisord
 echo "demo: tma-plant exit code $rc; results in $out (results.json, trajectory.csv, advisord.log)"
 exit "$rc"

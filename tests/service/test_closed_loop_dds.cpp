@@ -25,31 +25,61 @@ std::string printed_digest(const std::string& output) {
   return std::regex_search(output, m, std::regex("trajectory digest ([0-9a-f]{16})")) ? m[1].str() : std::string();
 }
 
-TEST(ClosedLoopDds, LockstepReproducesTmaSimBitForBit) {
-  const int domain = 121;
-  auto advisord = start_advisord(domain, "lockstep_advisord", {"--lockstep", "--quiet"});
-  auto plant = start_plant(domain, kScenario, "lockstep_plant", {"--lockstep", "--quiet"});
-  const std::optional<int> plant_rc = plant->wait_for_exit(120s);
-  ASSERT_TRUE(plant_rc) << "tma-plant did not finish\n" << plant->output();
-  EXPECT_EQ(*plant_rc, 0) << plant->output();
+/// Runs tma-advisord and tma-plant in lockstep on `scenario` with `solver` for both, and the
+/// same in one process (tma-sim's simulate); returns both digests and the plant's output.
+struct LockstepRun {
+  std::string dds_digest;
+  std::string sim_digest;
+  std::string plant_output;
+  SimResult sim;
+};
+
+LockstepRun run_lockstep(int domain, const std::string& scenario, const std::string& solver,
+                         std::chrono::seconds limit) {
+  LockstepRun r;
+  auto advisord = start_advisord(domain, "lockstep_advisord", {"--lockstep", "--quiet", "--solver", solver});
+  auto plant = start_plant(domain, scenario, "lockstep_plant", {"--lockstep", "--quiet", "--solver", solver});
+  const std::optional<int> plant_rc = plant->wait_for_exit(limit);
+  r.plant_output = plant->output();
+  EXPECT_TRUE(plant_rc) << "tma-plant did not finish\n" << r.plant_output;
   advisord->signal(SIGTERM);
   const std::optional<int> adv_rc = advisord->wait_for_exit(10s);
-  ASSERT_TRUE(adv_rc) << "tma-advisord did not stop on SIGTERM\n" << advisord->output();
-  EXPECT_EQ(*adv_rc, 0) << advisord->output();
+  EXPECT_TRUE(adv_rc) << "tma-advisord did not stop on SIGTERM\n" << advisord->output();
+  if (adv_rc) {
+    EXPECT_EQ(*adv_rc, 0) << advisord->output();
+  }
+  r.dds_digest = printed_digest(r.plant_output);
 
-  // The same scenario, profile and seeds in one process.
   sim::SimOptions o;
-  o.scenario_path = kScenario;
-  o.solver_path = kSolver;
+  o.scenario_path = scenario;
+  o.solver_path = solver;
   o.threads = 2;
   o.write_files = false;
-  const SimResult sim = sim::simulate(o, nullptr);
-  char expected[17];
-  std::snprintf(expected, sizeof expected, "%016llx", static_cast<unsigned long long>(trajectory_digest(sim.trajectory)));
-  EXPECT_EQ(printed_digest(plant->output()), std::string(expected)) << plant->output();
-  EXPECT_EQ(sim.landed, 2);
-  EXPECT_EQ(sim.exited, 2);
-  EXPECT_NE(plant->output().find("total: 2 landed, 2 exited, 0 failed"), std::string::npos) << plant->output();
+  r.sim = sim::simulate(o, nullptr);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(trajectory_digest(r.sim.trajectory)));
+  r.sim_digest = hex;
+  return r;
+}
+
+// The acceptance on the whole mixed scenario: about 3 minutes on 2 cores (two runs of
+// 242 updates, measured 185 s), so not in the default suite; run it with
+// --gtest_also_run_disabled_tests --gtest_filter='*WholeMixed*'.
+TEST(ClosedLoopDds, DISABLED_LockstepReproducesTmaSimOnTheWholeMixedScenario) {
+  const LockstepRun r = run_lockstep(126, source_path("config/scenarios/mixed.yaml"),
+                                     source_path("config/solver/test.yaml"), 1800s);
+  EXPECT_EQ(r.dds_digest, r.sim_digest) << r.plant_output;
+  EXPECT_EQ(r.sim.landed, 10);
+  EXPECT_EQ(r.sim.exited, 10);
+  EXPECT_EQ(r.sim.separation_losses, 0);
+}
+
+TEST(ClosedLoopDds, LockstepReproducesTmaSimBitForBit) {
+  const LockstepRun r = run_lockstep(121, kScenario, kSolver, 120s);
+  EXPECT_EQ(r.dds_digest, r.sim_digest) << r.plant_output;
+  EXPECT_EQ(r.sim.landed, 2);
+  EXPECT_EQ(r.sim.exited, 2);
+  EXPECT_NE(r.plant_output.find("total: 2 landed, 2 exited, 0 failed"), std::string::npos) << r.plant_output;
 }
 
 TEST(ClosedLoopDds, RealTimeLoopAdvisesEveryActiveAircraftEveryInterval) {

@@ -56,7 +56,10 @@ int main(int argc, char** argv) {
     info.scenario = setup.scenario.name;
     info.airport = setup.airport.name;
     info.solver = setup.solver_name;
-    info.backend = "over DDS";
+    info.backend = (run.service_backend.empty() ? std::string("?") : run.service_backend) + " over DDS";
+    info.particles = setup.smc.particles;
+    info.iterations = setup.smc.iterations;
+    info.seed = setup.smc.seed;
     info.dt_s = setup.model.dt_s;
     if (!out_dir.empty()) {
       std::filesystem::create_directories(out_dir);

@@ -108,8 +108,11 @@ PlantRunResult run_plant(const PlantSetup& setup, const PlantRunOptions& o, serv
         break;
       }
       if (!in_time) {
+        // A lockstep run cannot go on without its service: stop here rather than hold.
         ++run.timeouts;
-        spdlog::error("step {}: the advisories of update {} did not all arrive within {} s", step, f.frame, o.step_timeout_s);
+        spdlog::error("step {}: the advisories of update {} did not all arrive within {} s: stopping", step, f.frame,
+                      o.step_timeout_s);
+        break;
       }
     } else {
       // Fly the interval; advisories arrive meanwhile. Drift-free: step k+1 at start + (k+1) P.
@@ -146,6 +149,10 @@ PlantRunResult run_plant(const PlantSetup& setup, const PlantRunOptions& o, serv
   }
   run.result = plant.finish(step);
   const ServiceStats st = inbox.stats();
+  if (const std::optional<dds::StatusMessage> last = inbox.status()) run.service_backend = last->backend;
+  // The summary's solve times are the service's, as its status reported them.
+  run.result.mean_solve_ms = st.updates ? st.solve_ms_sum / st.updates : 0.0;
+  run.result.max_solve_ms = st.solve_ms_max;
   out << fmt::format("service: {} updates seen, deadline met in {} ({:.1f} %), solve {:.1f} ms mean, {:.1f} ms max, "
                      "{} fallback advisories; {} aircraft-steps flown without an advisory\n",
                      st.updates, st.deadline_met, st.updates ? 100.0 * st.deadline_met / st.updates : 0.0,

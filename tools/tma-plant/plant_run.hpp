@@ -37,6 +37,7 @@ struct PlantRunResult {
   int timeouts = 0;          ///< lockstep: updates whose advisories did not all come in time
   bool service_found = true;
   bool stopped = false;      ///< by SIGINT/SIGTERM
+  std::string service_backend;  ///< as the service's status said
 };
 
 PlantRunResult run_plant(const PlantSetup& setup, const PlantRunOptions& options, service::StopSignal& stop,

@@ -36,6 +36,7 @@ PlantSetup load_plant_setup(const std::string& scenario_path, const std::string&
   s.plant.wind = sc.wind;
   s.plant.seed = plant_seed ? *plant_seed : sc.plant_seed;
   s.solver_name = solver.name;
+  s.smc = solver.smc;
   return s;
 }
 

@@ -13,6 +13,7 @@
 #include "core/performance_params.hpp"
 #include "core/plant.hpp"
 #include "core/scenario.hpp"
+#include "core/smc_settings.hpp"
 
 namespace tma::plant {
 
@@ -23,6 +24,7 @@ struct PlantSetup {
   std::vector<PerformanceParams> perf_table;
   PlantSettings plant;          ///< the scenario's wind and plant seed
   std::string solver_name;
+  SmcSettings smc;              ///< the profile's (reported; the service uses its own)
 };
 
 /// `solver_path` empty: the scenario's default profile. Throws config::ConfigError (or the
