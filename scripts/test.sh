@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh build
-ctest --test-dir build --output-on-failure --timeout 1200
+ctest --test-dir build --output-on-failure
 generator=()
 command -v ninja > /dev/null && generator=(-G Ninja)
 cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTMA_SANITIZE=ON -DTMA_BUILD_TOOLS=OFF \

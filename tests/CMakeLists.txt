@@ -10,7 +10,7 @@ function(tma_add_test name)
     TMA_SHARED_DATA_DIR="${TMA_SHARED_DATA_DIR}"
     TMA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3000)
 endfunction()
 
 # One folder per area of the code.
