@@ -109,72 +109,6 @@ __global__ void evaluate_kernel(ProblemView pv, const Control* controls, int par
   }
 }
 
-/// Algorithm 1 inner loop for N <= 32, one warp per particle with a lane per aircraft:
-/// the warp's 32 lanes hold floor(32 / N) samples at a time (slot = lane / N, aircraft =
-/// lane % N). Each lane keeps its aircraft's state in registers and runs the shared
-/// rollout_aircraft_step; the cylinder checks read the other aircraft of its slot through
-/// shuffles. Every lane of a slot draws the slot's one wind realisation from the same
-/// stream, so the disturbances are the CPU's. Per-aircraft log-weights are summed over
-/// the slots in shared memory.
-__global__ void evaluate_lanes_kernel(ProblemView pv, const Control* controls, int particles, std::uint64_t seed,
-                                      std::uint32_t update, int iteration, int samples, double* log_w) {
-  extern __shared__ double lane_lw[];  // [blockDim.x]
-  const int warp = (blockIdx.x * blockDim.x + threadIdx.x) / kWarp;
-  const int lane = threadIdx.x % kWarp;
-  if (warp >= particles) return;  // whole warps only: blockDim is a multiple of 32
-  const int n = pv.n_aircraft, h = pv.model.horizon;
-  const int slots = kWarp / n;
-  const int slot = lane / n;
-  const int i = lane % n;
-  const bool lane_used = slot < slots;
-  const Control* c = controls + static_cast<std::size_t>(warp) * n * h;
-  double lw = 0.0;
-  for (int base = 0; base < samples; base += slots) {
-    const int sample = base + slot;
-    const bool counts = lane_used && sample < samples;
-    RngStream rng(seed, RngPurpose::Disturbance, update, static_cast<std::uint32_t>(iteration),
-                  static_cast<std::uint32_t>(warp), static_cast<std::uint32_t>(sample));
-    WindState ws;
-    AircraftState st = pv.tasks[i].initial;
-    TermSums sums{};
-    RolloutAircraft out{0.0f, 0u, 0};
-    bool landed_before = false;
-    const SeparationMinima planning = planning_minima(pv.model.separation);
-    for (int k = 0; k < h; ++k) {
-      if (k == 0) wind_begin(pv.wind, rng, ws);
-      else wind_advance(pv.wind, rng, ws);
-      const real t_s = pv.start_time_s + static_cast<real>(k) * pv.model.dt_s;
-      rollout_aircraft_step(pv, i, k, c, &ws, t_s, landed_before, st, sums, out);
-      // Cylinder separation against the other aircraft of this slot (report eq. avoidance).
-      for (int j = 0; j < n; ++j) {
-        const int src = slot * n + j;
-        AircraftState other;
-        other.x_m = __shfl_sync(0xffffffffu, st.x_m, src);
-        other.y_m = __shfl_sync(0xffffffffu, st.y_m, src);
-        other.z_m = __shfl_sync(0xffffffffu, st.z_m, src);
-        const int other_landed = __shfl_sync(0xffffffffu, landed_before ? 1 : 0, src);
-        if (j != i && !landed_before && other_landed == 0 && !separated(planning, st, other)) {
-          out.violations |= kViolSeparation;
-        }
-      }
-      if (out.landed_step != 0) landed_before = true;
-    }
-    if (counts) {
-      const real total = rollout_aircraft_costs(pv, i, sums).total;
-      if (out.violations != 0) lw = -INFINITY;
-      else lw += log(fmax(static_cast<double>(total), kMinScore));
-    }
-  }
-  lane_lw[threadIdx.x] = lane_used ? lw : 0.0;
-  __syncwarp();
-  if (lane < n) {
-    const double* mine = lane_lw + (threadIdx.x - lane);
-    double v = 0.0;
-    for (int sl = 0; sl < slots; ++sl) v += mine[sl * n + lane];
-    log_w[static_cast<std::size_t>(warp) * n + lane] = v;
-  }
-}
-
 /// Per-particle selection key: fewest failed aircraft first, then the largest product of
 /// weights (sum of logs). Sums are above -1e8 (745 samples x 64 aircraft x log 1e-30), so
 /// one double orders both.
@@ -403,13 +337,8 @@ BackendStatus CudaBackend::evaluate(int iteration, int samples) {
   const int block = m.cfg.evaluate_block_size;
   const int warps_per_block = block / kWarp;
   const int grid = blocks_for(m.settings.particles, warps_per_block);
-  if (m.n <= kWarp) {
-    evaluate_lanes_kernel<<<grid, block, static_cast<std::size_t>(block) * sizeof(double)>>>(
-        m.view, m.controls.get(), m.settings.particles, m.settings.seed, m.update, iteration, samples, m.log_w.get());
-  } else {
-    evaluate_kernel<<<grid, block>>>(m.view, m.controls.get(), m.settings.particles, m.settings.seed, m.update,
-                                     iteration, samples, m.log_w.get());
-  }
+  evaluate_kernel<<<grid, block>>>(m.view, m.controls.get(), m.settings.particles, m.settings.seed, m.update,
+                                   iteration, samples, m.log_w.get());
   TMA_TRY(check(cudaGetLastError(), "evaluate_kernel launch"));
   m.last_iteration = iteration;
   m.last_samples = samples;

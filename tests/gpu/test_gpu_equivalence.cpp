@@ -105,7 +105,7 @@ SmcProblem fleet(int arrivals, int departures) {
   return p;
 }
 
-// Both rollout kernels: a lane per aircraft (N <= 32) and a lane per sample (N > 32).
+// A small fleet and one over a warp's width of aircraft.
 class GpuWeights : public ::testing::TestWithParam<std::pair<int, int>> {};
 
 TEST_P(GpuWeights, MatchTheCpuForTheSameControlsAndRandomNumbers) {
