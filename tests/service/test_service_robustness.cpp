@@ -5,6 +5,7 @@
 // resumes within one interval.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <limits>
 #include <set>
@@ -68,8 +69,12 @@ TEST(ServiceRobustness, BadSamplesAreRejectedAndCountedWhileEveryoneElseKeepsBei
   EXPECT_TRUE(saw_surrogate_flag);
   EXPECT_TRUE(saw_rejected_flag);
   const auto advised = display.advised_per_update();
+  // The last update may be cut short by the stop (its advisories still on the wire when
+  // the display stops reading); every earlier one must be complete.
+  std::uint32_t last_update = 0;
+  for (const dds::StatusMessage& s : display.status.items()) last_update = std::max(last_update, s.update);
   for (const dds::StatusMessage& s : display.status.items()) {
-    if (s.active_aircraft == 0) continue;
+    if (s.active_aircraft == 0 || s.update == last_update) continue;
     EXPECT_EQ(static_cast<int>(advised.at(s.update).size()), s.active_aircraft) << "update " << s.update;
   }
   const std::string log = advisord->output();
@@ -93,8 +98,12 @@ TEST(ServiceRobustness, ABudgetTooSmallGivesFlaggedFallbacksNeverAMissingAdvisor
   ASSERT_TRUE(advisord->wait_for_exit(10s)) << advisord->output();
 
   const auto advised = display.advised_per_update();
+  // The last update may be cut short by the stop (its advisories still on the wire when
+  // the display stops reading); every earlier one must be complete.
+  std::uint32_t last_update = 0;
+  for (const dds::StatusMessage& s : display.status.items()) last_update = std::max(last_update, s.update);
   for (const dds::StatusMessage& s : display.status.items()) {
-    if (s.active_aircraft == 0) continue;
+    if (s.active_aircraft == 0 || s.update == last_update) continue;
     EXPECT_FALSE(s.deadline_met) << "update " << s.update;
     EXPECT_EQ(s.fallback_advisories, s.active_aircraft) << "update " << s.update;
     ASSERT_EQ(static_cast<int>(advised.at(s.update).size()), s.active_aircraft) << "update " << s.update;
