@@ -32,7 +32,9 @@ TMA_HD inline AxisCell wind_axis_cell(int n, real origin_m, real spacing_m, real
   if (n < 2) return AxisCell{0, 0, 0.0f};
   real f = (p_m - origin_m) / spacing_m;
   const real last = static_cast<real>(n - 1);
-  f = f < 0.0f ? 0.0f : (f > last ? last : f);  // clamp to the boundary
+  // Clamp to the boundary. Written so that NaN (a diverged rollout state) lands on node 0:
+  // every comparison with NaN is false, and a NaN cast to int would index out of bounds.
+  f = f > 0.0f ? (f < last ? f : last) : 0.0f;
   int i0 = static_cast<int>(f);
   if (i0 > n - 2) i0 = n - 2;  // f == last: the upper cell, t = 1
   return AxisCell{i0, i0 + 1, f - static_cast<real>(i0)};

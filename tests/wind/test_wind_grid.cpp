@@ -2,6 +2,8 @@
 // linear along each axis, clamped to the boundary outside.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -120,6 +122,24 @@ TEST(WindGrid, ClampsOutsideToTheBoundary) {
   EXPECT_EQ(out.u_mps, face.u_mps);
   const Wind below = interpolate(g, n, -7000.0f, 3000.0f, -500.0f);
   EXPECT_EQ(below.u_mps, interpolate(g, n, -7000.0f, 3000.0f, 0.0f).u_mps);
+}
+
+TEST(WindGrid, NonFinitePositionsStayInsideTheGrid) {
+  // A diverged rollout can hand the wind a NaN or infinite position; the lookup must not
+  // read outside the node arrays (found as a crash in a closed-loop run).
+  const WindGrid g = test_grid();
+  const NodeValues n = random_values(g, 13);
+  const real nan = std::numeric_limits<real>::quiet_NaN();
+  const real inf = std::numeric_limits<real>::infinity();
+  for (real bad : {nan, inf, -inf}) {
+    const GridStencil st = wind_grid_stencil(g, bad, bad, bad);
+    for (int c = 0; c < 8; ++c) {
+      EXPECT_GE(st.index[c], 0);
+      EXPECT_LT(st.index[c], wind_grid_size(g));
+    }
+    EXPECT_TRUE(std::isfinite(interpolate(g, n, bad, 1000.0f, 2000.0f).u_mps));
+  }
+  EXPECT_EQ(interpolate(g, n, nan, -30000.0f, 0.0f).u_mps, interpolate(g, n, -30000.0f, -30000.0f, 0.0f).u_mps);
 }
 
 TEST(WindGrid, SingleNodeAxisIsConstantAlongIt) {
