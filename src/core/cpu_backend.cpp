@@ -36,6 +36,8 @@ BackendStatus CpuBackend::load(const SmcProblem& problem, const SmcSettings& set
   controls_.assign(static_cast<std::size_t>(particles) * stride(), Control{});
   scratch_.assign(controls_.size(), Control{});
   log_w_.assign(static_cast<std::size_t>(particles) * static_cast<std::size_t>(n_), 0.0);
+  ancestors_.assign(static_cast<std::size_t>(particles) * static_cast<std::size_t>(n_), 0);
+  cdf_.assign(static_cast<std::size_t>(particles), 0.0);
   const bool warm = settings_.warm_start && warm_controls.size() == stride();
   const int warm_particles =
       warm ? std::max(1, static_cast<int>(settings_.warm_start_fraction * particles)) : 0;
@@ -123,8 +125,8 @@ BackendStatus CpuBackend::best(BestParticle& out) {
 BackendStatus CpuBackend::resample_and_perturb(int iteration) {
   const int particles = settings_.particles;
   // Ancestors per aircraft (systematic resampling, Kitagawa 1996).
-  std::vector<int> ancestors(static_cast<std::size_t>(particles) * static_cast<std::size_t>(n_));
-  std::vector<double> cdf(static_cast<std::size_t>(particles));
+  std::vector<int>& ancestors = ancestors_;
+  std::vector<double>& cdf = cdf_;
   for (int i = 0; i < n_; ++i) {
     double max_lw = kNegInf;
     for (int l = 0; l < particles; ++l) max_lw = std::max(max_lw, log_w_[static_cast<std::size_t>(l * n_ + i)]);

@@ -47,6 +47,8 @@ class CpuBackend final : public RolloutBackend {
   std::vector<Control> controls_;  ///< [L][N][H]
   std::vector<Control> scratch_;   ///< resampling target
   std::vector<double> log_w_;      ///< [L][N]
+  std::vector<int> ancestors_;     ///< [L][N], resampling scratch sized in load()
+  std::vector<double> cdf_;        ///< [L], one aircraft's CDF at a time
 };
 
 } // namespace tma
