@@ -6,4 +6,4 @@ add_executable(tma-tracks
   tracks_options.cpp
 )
 target_compile_options(tma-tracks PRIVATE ${TMA_WARNINGS})
-target_link_libraries(tma-tracks PRIVATE tma_adapters_traffic tma_adapters_geodesy CLI11::CLI11)
+target_link_libraries(tma-tracks PRIVATE tma_dataset_cli tma_adapters_traffic CLI11::CLI11)

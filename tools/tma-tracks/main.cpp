@@ -1,31 +1,20 @@
 /// tma-tracks: for a recorded data set, an airport, a TMA radius and a time window, lists the
 /// flights that enter the TMA (id, callsign, role, type, entry/exit times UTC) and writes them
 /// as CSV, so that a user sees what a replay of that window will contain.
-#include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <limits>
 #include <stdexcept>
 #include <vector>
 
-#include "adapters/geodesy/local_frame.hpp"
-#include "adapters/traffic/ourairports.hpp"
 #include "adapters/traffic/passage_csv.hpp"
-#include "adapters/traffic/tma_clip.hpp"
-#include "adapters/traffic/track_cleaner.hpp"
+#include "adapters/traffic/passage_window.hpp"
+#include "adapters/traffic/recorded_traffic.hpp"
 #include "adapters/traffic/utc_time.hpp"
 #include "tracks_options.hpp"
 
 namespace {
 
 using namespace tma;
-
-bool selected(const traffic::TmaPassage& p, const tools::TracksOptions& o) {
-  constexpr double kOpen = std::numeric_limits<double>::infinity();
-  const double from = o.from_s.value_or(-kOpen), to = o.to_s.value_or(kOpen);
-  if (o.select == tools::WindowSelect::Entered) return p.entry_time_s >= from && p.entry_time_s < to;
-  return p.exit_time_s >= from && p.entry_time_s < to;
-}
 
 void print_passage(const traffic::TmaPassage& p) {
   const traffic::Track& t = p.track;
@@ -36,25 +25,13 @@ void print_passage(const traffic::TmaPassage& p) {
 }
 
 int run(const tools::TracksOptions& o) {
-  traffic::AirportOptions ao;
-  ao.arrival_runway = o.arrival_runway;
-  ao.departure_runway = o.departure_runway;
-  ao.tma_radius_m = o.tma_radius_m;
-  const Airport airport = traffic::load_ourairports_airport(o.runways_csv, o.dataset.airport_icao, ao);
-  const geodesy::LocalFrame frame = geodesy::make_local_frame(airport);
-
-  traffic::ReadResult read = traffic::read_dataset(o.dataset);
-  const std::size_t flights_read = read.tracks.size();
-  traffic::RejectionLog cleaning;
-  traffic::clean_tracks(read.tracks, frame, o.cleaning, cleaning);
-
+  const tools::DatasetOptions& d = o.data;
+  const traffic::RecordedTraffic traffic =
+      traffic::load_recorded_traffic(d.dataset, d.runways_csv, d.airport, d.cleaning);
   std::vector<traffic::TmaPassage> passages;
-  for (const traffic::Track& t : read.tracks) {
-    auto p = traffic::clip_to_tma(t, o.tma_radius_m);
-    if (p && selected(*p, o)) passages.push_back(std::move(*p));
+  for (const traffic::TmaPassage& p : traffic.passages) {
+    if (traffic::in_window(p, d.window, o.select)) passages.push_back(p);
   }
-  std::stable_sort(passages.begin(), passages.end(),
-                   [](const auto& a, const auto& b) { return a.entry_time_s < b.entry_time_s; });
 
   if (!o.quiet) {
     std::printf("%-38s %-9s %-9s %-5s %-21s %-21s\n", "flight", "callsign", "role", "type", "entry (UTC)",
@@ -69,12 +46,12 @@ int run(const tools::TracksOptions& o) {
   }
   std::printf("%s: %zu flights read (%zu point records), %zu after cleaning; %zu in the %.0f km TMA of %s "
               "(%zu arrivals, %zu departures, %zu unknown)\n",
-              o.dataset.path.string().c_str(), flights_read, read.records, read.tracks.size(), passages.size(),
-              o.tma_radius_m / 1000.0, airport.name.c_str(), arrivals, departures,
+              d.dataset.path.string().c_str(), traffic.flights_read, traffic.records, traffic.flights_cleaned,
+              passages.size(), d.airport.tma_radius_m / 1000.0, traffic.airport.name.c_str(), arrivals, departures,
               passages.size() - arrivals - departures);
-  std::printf("rejected while reading: %s\nrejected while cleaning: %s\n", read.rejections.summary().c_str(),
-              cleaning.summary().c_str());
-  for (const std::string& m : read.rejections.messages()) std::fprintf(stderr, "  %s\n", m.c_str());
+  std::printf("rejected while reading: %s\nrejected while cleaning: %s\n", traffic.read_rejections.summary().c_str(),
+              traffic.cleaning_rejections.summary().c_str());
+  for (const std::string& m : traffic.read_rejections.messages()) std::fprintf(stderr, "  %s\n", m.c_str());
 
   if (!o.csv_out.empty()) {
     std::ofstream out(o.csv_out);

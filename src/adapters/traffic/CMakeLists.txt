@@ -19,6 +19,8 @@ add_library(tma_adapters_traffic STATIC
   number_text.cpp
   ourairports.cpp
   passage_csv.cpp
+  passage_window.cpp
+  recorded_traffic.cpp
   rejection_log.cpp
   resample.cpp
   role_inference.cpp
