@@ -36,6 +36,7 @@ BackendStatus CpuBackend::load(const SmcProblem& problem, const SmcSettings& set
   controls_.assign(static_cast<std::size_t>(particles) * stride(), Control{});
   scratch_.assign(controls_.size(), Control{});
   log_w_.assign(static_cast<std::size_t>(particles) * static_cast<std::size_t>(n_), 0.0);
+  survival_.assign(log_w_.size(), 0.0);
   ancestors_.assign(static_cast<std::size_t>(particles) * static_cast<std::size_t>(n_), 0);
   cdf_.assign(static_cast<std::size_t>(particles), 0.0);
   const bool warm = settings_.warm_start && warm_controls.size() == stride();
@@ -71,7 +72,9 @@ BackendStatus CpuBackend::evaluate(int iteration, int samples) {
     RolloutAircraft out[kMaxAircraft];
     for (int l = begin; l < end; ++l) {
       double* lw = &log_w_[static_cast<std::size_t>(l) * static_cast<std::size_t>(n_)];
+      double* held = &survival_[static_cast<std::size_t>(l) * static_cast<std::size_t>(n_)];
       std::fill(lw, lw + n_, 0.0);
+      std::fill(held, held + n_, 0.0);
       const Control* c = &controls_[static_cast<std::size_t>(l) * stride()];
       for (int s = 0; s < samples; ++s) {
         RngStream rng(settings_.seed, RngPurpose::Disturbance, update_,
@@ -79,6 +82,7 @@ BackendStatus CpuBackend::evaluate(int iteration, int samples) {
                       static_cast<std::uint32_t>(s));
         rollout_sample(view_, c, &rng, out);
         for (int i = 0; i < n_; ++i) {
+          held[i] += out[i].feasible_steps;
           if (out[i].violations != 0) lw[i] = kNegInf;
           else if (lw[i] != kNegInf) lw[i] += std::log(std::max<double>(out[i].total, kMinScore));
         }
@@ -92,29 +96,20 @@ BackendStatus CpuBackend::evaluate(int iteration, int samples) {
 
 BackendStatus CpuBackend::best(BestParticle& out) {
   if (last_iteration_ == 0) return BackendStatus::failure("no iteration evaluated");
-  // Largest product of weights; with no fully feasible particle, fewest failed aircraft
-  // first, then the largest product over the feasible ones. Ties go to the lowest index.
-  int best_l = -1;
-  int best_failed = n_ + 1;
-  double best_sum = kNegInf;
-  for (int l = 0; l < settings_.particles; ++l) {
-    const double* lw = &log_w_[static_cast<std::size_t>(l) * static_cast<std::size_t>(n_)];
-    int failed = 0;
-    double sum = 0.0;
-    for (int i = 0; i < n_; ++i) {
-      if (lw[i] == kNegInf) ++failed;
-      else sum += lw[i];
-    }
-    if (failed < best_failed || (failed == best_failed && sum > best_sum)) {
+  int best_l = 0;
+  ParticleRank best_rank = particle_rank(log_w_.data(), survival_.data(), n_);
+  for (int l = 1; l < settings_.particles; ++l) {
+    const std::size_t at = static_cast<std::size_t>(l) * static_cast<std::size_t>(n_);
+    const ParticleRank r = particle_rank(&log_w_[at], &survival_[at], n_);
+    if (ranks_above(r, best_rank)) {
       best_l = l;
-      best_failed = failed;
-      best_sum = sum;
+      best_rank = r;
     }
   }
   out.particle = best_l;
   out.iteration = last_iteration_;
   out.samples = last_samples_;
-  out.failed_aircraft = best_failed;
+  out.failed_aircraft = best_rank.failed;
   const Control* c = &controls_[static_cast<std::size_t>(best_l) * stride()];
   out.controls.assign(c, c + stride());
   const double* lw = &log_w_[static_cast<std::size_t>(best_l) * static_cast<std::size_t>(n_)];
@@ -130,14 +125,19 @@ BackendStatus CpuBackend::resample_and_perturb(int iteration) {
   for (int i = 0; i < n_; ++i) {
     double max_lw = kNegInf;
     for (int l = 0; l < particles; ++l) max_lw = std::max(max_lw, log_w_[static_cast<std::size_t>(l * n_ + i)]);
-    if (max_lw == kNegInf) {  // no particle keeps this aircraft feasible: keep all as they are
-      for (int l = 0; l < particles; ++l) ancestors[static_cast<std::size_t>(l * n_ + i)] = l;
-      continue;
+    const bool any_feasible = max_lw != kNegInf;
+    double max_key = kNegInf;
+    for (int l = 0; l < particles; ++l) {
+      const std::size_t at = static_cast<std::size_t>(l * n_ + i);
+      const double key = resampling_log_weight(log_w_[at], survival_[at], last_samples_, any_feasible,
+                                               settings_.infeasible_survival_gain);
+      cdf[static_cast<std::size_t>(l)] = key;  // the keys for now, the CDF below
+      max_key = std::max(max_key, key);
     }
     double total = 0.0;
     for (int l = 0; l < particles; ++l) {
-      const double lw = log_w_[static_cast<std::size_t>(l * n_ + i)];
-      total += lw == kNegInf ? 0.0 : std::exp(lw - max_lw);
+      const double key = cdf[static_cast<std::size_t>(l)];
+      total += key == kNegInf ? 0.0 : std::exp(key - max_key);
       cdf[static_cast<std::size_t>(l)] = total;
     }
     for (double& v : cdf) v /= total;

@@ -17,6 +17,10 @@ enum UnaryViolation : unsigned {
   kViolControl = 1u << 3,
 };
 
+/// Every unary bit: once one is set in a rollout, the aircraft's predicted trajectory
+/// stops there (rollout.hpp).
+constexpr unsigned kViolUnary = kViolAltitude | kViolSpeed | kViolMass | kViolControl;
+
 /// Largest TAS allowed at a height (the 250 kt rule below 10,000 ft is a setting).
 TMA_HD inline real tas_max_at(const EnvelopeLimits& e, real z_m) {
   if (e.low_altitude_speed_limit && z_m < e.low_altitude_ceiling_m) {

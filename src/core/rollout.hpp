@@ -30,10 +30,24 @@ struct RolloutAircraft {
   real total;          ///< J_T in [0, 1]
   unsigned violations; ///< UnaryViolation bits; kViolSeparation for a lost separation
   int landed_step;     ///< 1..H when it entered the landing envelope, else 0
+  int feasible_steps;  ///< predicted steps flown before the first failed constraint (H: none)
 };
 
 /// Separation loss bit, beside the unary bits of flight_envelope.hpp.
 constexpr unsigned kViolSeparation = 1u << 4;
+
+/// Records failed constraints found at predicted step k (0-based); the first failure fixes
+/// how many steps the plan held (the survival that ranks plans when none is feasible).
+TMA_HD inline void note_violations(RolloutAircraft& out, unsigned bits, int k) {
+  if (bits == 0) return;
+  if (out.violations == 0) out.feasible_steps = k;
+  out.violations |= bits;
+}
+
+/// Whether the aircraft has left its envelope in this rollout: its trajectory is then
+/// undefined (integrating on diverges, e.g. TAS through zero), so it is no longer stepped
+/// or checked against others; its weight is zero anyway.
+TMA_HD inline bool has_left_envelope(const RolloutAircraft& out) { return (out.violations & kViolUnary) != 0; }
 
 /// Optional outputs for the chosen plan (nullptr when not wanted).
 struct RolloutRecord {
@@ -77,6 +91,7 @@ TMA_HD inline void rollout_aircraft_step(const ProblemView& pv, int i, int k, co
     sums.c += 1.0f;
     return;
   }
+  if (has_left_envelope(out)) return;
   const PerformanceParams& perf = pv.perf[t.perf_index];
   const Control c = controls[i * pv.model.horizon + k];
   const Wind w = ws != nullptr ? wind_at(pv.wind, *ws, s.x_m, s.y_m, s.z_m, t_s)
@@ -85,8 +100,8 @@ TMA_HD inline void rollout_aircraft_step(const ProblemView& pv, int i, int k, co
   const StepResult r = step_dynamics(perf, cfg, s, c, w, pv.model.dt_s);
   s = r.next;
   sums.burn_kg += r.fuel_kg;
-  out.violations |= check_control_envelope(pv.model.envelope, c);
-  out.violations |= check_state_envelope(pv.model.envelope, s, perf.oew_kg);
+  note_violations(out, check_control_envelope(pv.model.envelope, c) | check_state_envelope(pv.model.envelope, s, perf.oew_kg),
+                  k);
   const bool in_envelope = accumulate_step_terms(pv, t, s, k + 1, sums);
   if (in_envelope && out.landed_step == 0) out.landed_step = k + 1;
 }
@@ -115,6 +130,7 @@ TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls
     landed_before[i] = false;
     out[i].violations = 0;
     out[i].landed_step = 0;
+    out[i].feasible_steps = h;
   }
   WindState ws;
   for (int k = 0; k < h; ++k) {
@@ -132,12 +148,12 @@ TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls
     // a loss zeroes both aircraft's weights.
     const SeparationMinima planning = planning_minima(pv.model.separation);
     for (int i = 0; i < n; ++i) {
-      if (landed_before[i]) continue;
+      if (landed_before[i] || has_left_envelope(out[i])) continue;
       for (int j = i + 1; j < n; ++j) {
-        if (landed_before[j]) continue;
+        if (landed_before[j] || has_left_envelope(out[j])) continue;
         if (!separated(planning, s[i], s[j])) {
-          out[i].violations |= kViolSeparation;
-          out[j].violations |= kViolSeparation;
+          note_violations(out[i], kViolSeparation, k);
+          note_violations(out[j], kViolSeparation, k);
         }
       }
     }

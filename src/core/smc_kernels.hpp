@@ -47,4 +47,44 @@ TMA_HD inline int systematic_ancestor(const double* cdf, int count, double u0, i
   return lo;
 }
 
+/// Resampling log-weight of one (particle, aircraft). While some particle keeps the aircraft
+/// feasible it is the Algorithm 1 log-weight (-inf for a failure). When none does, zero
+/// weights everywhere would leave resampling nothing to select by and the population would
+/// drift at random (measured: an arrival given uniform controls stalled into the ground), so
+/// the particles are weighted by how long their plan held, exp(gain * mean feasible steps),
+/// which pulls the population back towards feasibility.
+TMA_HD inline double resampling_log_weight(double log_w, double survival_steps, int samples, bool any_feasible,
+                                           double gain_per_step) {
+  return any_feasible ? log_w : gain_per_step * survival_steps / static_cast<double>(samples);
+}
+
+/// What ranks the particles in the final selection (report "Final Sample Selection",
+/// extended to infeasible updates): fewest failed aircraft, then the longest survival of
+/// the failed ones' plans, then the largest product of the feasible ones' weights.
+struct ParticleRank {
+  int failed;
+  double survival_steps;  ///< summed over samples and failed aircraft
+  double log_weight;      ///< summed over feasible aircraft
+};
+
+TMA_HD inline ParticleRank particle_rank(const double* log_w, const double* survival_steps, int n) {
+  ParticleRank r{0, 0.0, 0.0};
+  for (int i = 0; i < n; ++i) {
+    if (!(log_w[i] > -HUGE_VAL)) {  // -inf: a constraint failed (NaN counts as failed too)
+      ++r.failed;
+      r.survival_steps += survival_steps[i];
+    } else {
+      r.log_weight += log_w[i];
+    }
+  }
+  return r;
+}
+
+/// Strictly better; equal ranks keep the lower particle index (both backends).
+TMA_HD inline bool ranks_above(const ParticleRank& a, const ParticleRank& b) {
+  if (a.failed != b.failed) return a.failed < b.failed;
+  if (a.survival_steps != b.survival_steps) return a.survival_steps > b.survival_steps;
+  return a.log_weight > b.log_weight;
+}
+
 } // namespace tma

@@ -36,6 +36,9 @@ struct SmcSettings {
   /// step; a further fraction holds perturbed copies of it.
   bool warm_start = true;
   double warm_start_fraction = 0.1;
+  /// When no particle keeps an aircraft feasible, resampling weights its plans by
+  /// exp(gain * mean predicted steps held) (smc_kernels.hpp resampling_log_weight).
+  double infeasible_survival_gain = 2.0;
   int threads = 0;  ///< CPU backend worker threads; 0 = all hardware threads
 };
 

@@ -84,66 +84,70 @@ __global__ void init_controls_kernel(ProblemView pv, int particles, int warm_par
 /// SampleSchedule(J) samples, each accumulating per-aircraft log J_T; a failure anywhere
 /// makes that aircraft's weight zero (-inf). Log-weights are reduced with shuffles.
 __global__ void evaluate_kernel(ProblemView pv, const Control* controls, int particles, std::uint64_t seed,
-                                std::uint32_t update, int iteration, int samples, double* log_w) {
+                                std::uint32_t update, int iteration, int samples, double* log_w,
+                                double* survival) {
   const int warp = (blockIdx.x * blockDim.x + threadIdx.x) / kWarp;
   const int lane = threadIdx.x % kWarp;
   if (warp >= particles) return;
   const int n = pv.n_aircraft, h = pv.model.horizon;
   const Control* c = controls + static_cast<std::size_t>(warp) * n * h;
   double lw[kMaxAircraft];
-  for (int i = 0; i < n; ++i) lw[i] = 0.0;
+  int held[kMaxAircraft];
+  for (int i = 0; i < n; ++i) {
+    lw[i] = 0.0;
+    held[i] = 0;
+  }
   RolloutAircraft out[kMaxAircraft];
   for (int s = lane; s < samples; s += kWarp) {
     RngStream rng(seed, RngPurpose::Disturbance, update, static_cast<std::uint32_t>(iteration),
                   static_cast<std::uint32_t>(warp), static_cast<std::uint32_t>(s));
     rollout_sample(pv, c, &rng, out);
     for (int i = 0; i < n; ++i) {
+      held[i] += out[i].feasible_steps;
       if (out[i].violations != 0) lw[i] = -INFINITY;
       else lw[i] += log(fmax(static_cast<double>(out[i].total), kMinScore));
     }
   }
   for (int i = 0; i < n; ++i) {
     double v = lw[i];
-    for (int offset = kWarp / 2; offset > 0; offset /= 2) v += __shfl_down_sync(0xffffffffu, v, offset);
-    if (lane == 0) log_w[static_cast<std::size_t>(warp) * n + i] = v;
+    int steps = held[i];
+    for (int offset = kWarp / 2; offset > 0; offset /= 2) {
+      v += __shfl_down_sync(0xffffffffu, v, offset);
+      steps += __shfl_down_sync(0xffffffffu, steps, offset);
+    }
+    if (lane == 0) {
+      log_w[static_cast<std::size_t>(warp) * n + i] = v;
+      survival[static_cast<std::size_t>(warp) * n + i] = steps;
+    }
   }
 }
 
-/// Per-particle selection key: fewest failed aircraft first, then the largest product of
-/// weights (sum of logs). Sums are above -1e8 (745 samples x 64 aircraft x log 1e-30), so
-/// one double orders both.
-__device__ double particle_key(const double* lw, int n) {
-  int failed = 0;
-  double sum = 0.0;
-  for (int i = 0; i < n; ++i) {
-    if (lw[i] == -INFINITY) ++failed;
-    else sum += lw[i];
-  }
-  return -1e8 * failed + sum;
-}
-
-/// One block finds the best particle (ties to the lowest index, as on the CPU).
-__global__ void best_particle_kernel(const double* log_w, int particles, int n, int* best_index) {
-  __shared__ double keys[kScanThreads];
+/// One block finds the best particle by particle_rank (ties to the lowest index, as on
+/// the CPU).
+__global__ void best_particle_kernel(const double* log_w, const double* survival, int particles, int n,
+                                     int* best_index) {
+  __shared__ ParticleRank ranks[kScanThreads];
   __shared__ int idx[kScanThreads];
-  double k_best = -DBL_MAX;
+  ParticleRank r_best{kMaxAircraft + 1, 0.0, 0.0};
   int i_best = particles;
   for (int l = threadIdx.x; l < particles; l += blockDim.x) {
-    const double k = particle_key(log_w + static_cast<std::size_t>(l) * n, n);
-    if (k > k_best || (k == k_best && l < i_best)) {
-      k_best = k;
+    const std::size_t at = static_cast<std::size_t>(l) * n;
+    const ParticleRank r = particle_rank(log_w + at, survival + at, n);
+    if (ranks_above(r, r_best)) {  // l rises, so a tie keeps the lower index
+      r_best = r;
       i_best = l;
     }
   }
-  keys[threadIdx.x] = k_best;
+  ranks[threadIdx.x] = r_best;
   idx[threadIdx.x] = i_best;
   __syncthreads();
   for (int stride = blockDim.x / 2; stride > 0; stride /= 2) {
     if (threadIdx.x < stride) {
-      const double ko = keys[threadIdx.x + stride];
+      const ParticleRank ro = ranks[threadIdx.x + stride];
       const int io = idx[threadIdx.x + stride];
-      if (ko > keys[threadIdx.x] || (ko == keys[threadIdx.x] && io < idx[threadIdx.x])) {
-        keys[threadIdx.x] = ko;
+      const bool tie = !ranks_above(ro, ranks[threadIdx.x]) && !ranks_above(ranks[threadIdx.x], ro);
+      if (ranks_above(ro, ranks[threadIdx.x]) || (tie && io < idx[threadIdx.x])) {
+        ranks[threadIdx.x] = ro;
         idx[threadIdx.x] = io;
       }
     }
@@ -154,8 +158,9 @@ __global__ void best_particle_kernel(const double* log_w, int particles, int n, 
 
 /// One block per aircraft: normalised cumulative weights over particles (the systematic
 /// resampling CDF). Each thread scans a contiguous chunk; chunk totals are scanned in shared
-/// memory. All-infeasible aircraft get cdf[0] = -1: keep every particle as it is.
-__global__ void cdf_kernel(const double* log_w, int particles, int n, double* cdf) {
+/// memory. The weights are resampling_log_weight's: survival where no particle is feasible.
+__global__ void cdf_kernel(const double* log_w, const double* survival, int particles, int n, int samples,
+                           double gain_per_step, double* cdf) {
   __shared__ double partial[kScanThreads];
   __shared__ double shared_max;
   const int i = blockIdx.x;
@@ -173,16 +178,27 @@ __global__ void cdf_kernel(const double* log_w, int particles, int n, double* cd
   }
   if (t == 0) shared_max = partial[0];
   __syncthreads();
-  const double max_lw = shared_max;
+  const bool any_feasible = shared_max != -INFINITY;
   double* c = cdf + static_cast<std::size_t>(i) * particles;
-  if (max_lw == -INFINITY) {
-    if (t == 0) c[0] = -1.0;
-    return;
+  m = -INFINITY;
+  for (int l = begin; l < end; ++l) {
+    const std::size_t at = static_cast<std::size_t>(l) * n + i;
+    c[l] = resampling_log_weight(log_w[at], survival[at], samples, any_feasible, gain_per_step);
+    m = fmax(m, c[l]);
   }
+  __syncthreads();  // every thread has read shared_max
+  partial[t] = m;
+  __syncthreads();
+  for (int stride = blockDim.x / 2; stride > 0; stride /= 2) {
+    if (t < stride) partial[t] = fmax(partial[t], partial[t + stride]);
+    __syncthreads();
+  }
+  const double max_key = partial[0];
+  __syncthreads();
   double local = 0.0;
   for (int l = begin; l < end; ++l) {
-    const double lw = log_w[static_cast<std::size_t>(l) * n + i];
-    local += lw == -INFINITY ? 0.0 : exp(lw - max_lw);
+    const double key = c[l];
+    local += key == -INFINITY ? 0.0 : exp(key - max_key);
     c[l] = local;  // chunk-local prefix for now
   }
   __syncthreads();
@@ -213,12 +229,9 @@ __global__ void resample_perturb_kernel(ProblemView pv, int particles, std::uint
                 static_cast<std::uint32_t>(l), 0);
   for (int i = 0; i < n; ++i) {
     const double* c = cdf + static_cast<std::size_t>(i) * particles;
-    int a = l;
-    if (c[0] >= 0.0) {
-      RngStream r(seed, RngPurpose::Resampling, update, static_cast<std::uint32_t>(iteration), 0,
-                  static_cast<std::uint32_t>(i));
-      a = systematic_ancestor(c, particles, r.uniform(), l);
-    }
+    RngStream r(seed, RngPurpose::Resampling, update, static_cast<std::uint32_t>(iteration), 0,
+                static_cast<std::uint32_t>(i));
+    const int a = systematic_ancestor(c, particles, r.uniform(), l);
     const Control* from = src + static_cast<std::size_t>(a) * n * h + i * h;
     Control* to = dst + static_cast<std::size_t>(l) * n * h + i * h;
     for (int k = 0; k < h; ++k) to[k] = perturb_control(pv.model.envelope, sigma, from[k], rng);
@@ -243,7 +256,7 @@ struct CudaBackend::Impl {
   DeviceArray<real> wind;
   DeviceArray<Control> controls, scratch, warm;
   DeviceArray<unsigned char> warm_mask;
-  DeviceArray<double> log_w, cdf;
+  DeviceArray<double> log_w, survival, cdf;
   DeviceArray<int> best_index;
 
   BackendStatus select() const { return check(cudaSetDevice(cfg.device), "cudaSetDevice"); }
@@ -301,6 +314,7 @@ BackendStatus CudaBackend::load(const SmcProblem& problem, const SmcSettings& se
   TMA_TRY(check(m.warm.resize(stride), "cudaMalloc warm"));
   TMA_TRY(check(m.warm_mask.resize(static_cast<std::size_t>(m.n)), "cudaMalloc warm mask"));
   TMA_TRY(check(m.log_w.resize(particles * static_cast<std::size_t>(m.n)), "cudaMalloc log weights"));
+  TMA_TRY(check(m.survival.resize(particles * static_cast<std::size_t>(m.n)), "cudaMalloc survival"));
   TMA_TRY(check(m.cdf.resize(particles * static_cast<std::size_t>(m.n)), "cudaMalloc cdf"));
   TMA_TRY(check(m.best_index.resize(1), "cudaMalloc best index"));
   TMA_TRY(check(cudaMemcpy(m.tasks.get(), problem.tasks.data(), problem.tasks.size() * sizeof(AircraftTask),
@@ -338,7 +352,7 @@ BackendStatus CudaBackend::evaluate(int iteration, int samples) {
   const int warps_per_block = block / kWarp;
   const int grid = blocks_for(m.settings.particles, warps_per_block);
   evaluate_kernel<<<grid, block>>>(m.view, m.controls.get(), m.settings.particles, m.settings.seed, m.update,
-                                   iteration, samples, m.log_w.get());
+                                   iteration, samples, m.log_w.get(), m.survival.get());
   TMA_TRY(check(cudaGetLastError(), "evaluate_kernel launch"));
   m.last_iteration = iteration;
   m.last_samples = samples;
@@ -349,7 +363,8 @@ BackendStatus CudaBackend::best(BestParticle& out) {
   Impl& m = *impl_;
   if (!m.status.ok) return m.status;
   if (m.last_iteration == 0) return BackendStatus::failure("no iteration evaluated");
-  best_particle_kernel<<<1, kScanThreads>>>(m.log_w.get(), m.settings.particles, m.n, m.best_index.get());
+  best_particle_kernel<<<1, kScanThreads>>>(m.log_w.get(), m.survival.get(), m.settings.particles, m.n,
+                                            m.best_index.get());
   TMA_TRY(check(cudaGetLastError(), "best_particle_kernel launch"));
   int l = 0;
   TMA_TRY(check(cudaMemcpy(&l, m.best_index.get(), sizeof(int), cudaMemcpyDeviceToHost), "evaluate/best"));
@@ -372,7 +387,8 @@ BackendStatus CudaBackend::best(BestParticle& out) {
 BackendStatus CudaBackend::resample_and_perturb(int iteration) {
   Impl& m = *impl_;
   if (!m.status.ok) return m.status;
-  cdf_kernel<<<m.n, kScanThreads>>>(m.log_w.get(), m.settings.particles, m.n, m.cdf.get());
+  cdf_kernel<<<m.n, kScanThreads>>>(m.log_w.get(), m.survival.get(), m.settings.particles, m.n, m.last_samples,
+                                    m.settings.infeasible_survival_gain, m.cdf.get());
   TMA_TRY(check(cudaGetLastError(), "cdf_kernel launch"));
   const int tpb = m.threads_per_particle_kernel;
   resample_perturb_kernel<<<blocks_for(m.settings.particles, tpb), tpb>>>(

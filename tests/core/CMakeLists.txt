@@ -5,6 +5,7 @@ tma_add_test(test_core
     test_determinism.cpp
     test_dynamics.cpp
     test_flow_field.cpp
+    test_infeasible.cpp
     test_optimiser.cpp
     test_resampling.cpp
   LIBS tma_core)

@@ -1,0 +1,123 @@
+// What the optimiser does when a constraint cannot hold: the aircraft that left its envelope
+// stops being integrated in that rollout, and when no plan is feasible the chosen one is
+// the plan that holds longest (smc_kernels.hpp resampling_log_weight, particle_rank).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/cpu_backend.hpp"
+#include "core/performance.hpp"
+#include "core/philox.hpp"
+#include "core/rollout.hpp"
+#include "core/smc_kernels.hpp"
+#include "core/smc_optimiser.hpp"
+
+namespace tma {
+namespace {
+
+/// One departure in calm air at 2,000 m and 150 m/s.
+SmcProblem departure_problem(int horizon) {
+  SmcProblem p;
+  p.perf = {a320_performance()};
+  p.model.horizon = horizon;
+  p.model.envelope.low_altitude_speed_limit = false;
+  AircraftTask t;
+  t.role = Role::Departure;
+  t.initial.x_m = -3000, t.initial.z_m = 2000, t.initial.tas_mps = 150, t.initial.chi_rad = kPi;
+  t.initial.mass_kg = 70000;
+  t.desired_bearing_rad = kPi;
+  t.target_alt_m = 11000;
+  p.tasks = {t};
+  prepare_tasks(p);
+  return p;
+}
+
+/// Steps the plan holds in the nominal rollout (H when it is feasible throughout).
+int steps_held(const SmcProblem& p, const std::vector<Control>& plan) {
+  RolloutAircraft out[1];
+  rollout_sample(p.view(), plan.data(), nullptr, out);
+  return out[0].feasible_steps;
+}
+
+TEST(Rollout, AnAircraftThatStallsIsNotIntegratedPastItsEnvelope) {
+  // Idle thrust in the steepest climb for five minutes: the speed falls through v_min
+  // within a few steps. Integrating on used to run the TAS through zero and on to -1e15.
+  const int h = 30;
+  const SmcProblem p = departure_problem(h);
+  const std::vector<Control> stall(static_cast<std::size_t>(h), Control{0.0f, 0.0f, p.model.envelope.climb_max_rad});
+  std::vector<AircraftState> trajectory(static_cast<std::size_t>(h));
+  RolloutAircraft out[1];
+  RolloutRecord record;
+  record.trajectory = trajectory.data();
+  rollout_sample(p.view(), stall.data(), nullptr, out, record);
+  ASSERT_NE(out[0].violations & kViolSpeed, 0u);
+  const int held = out[0].feasible_steps;
+  ASSERT_GT(held, 0);
+  ASSERT_LT(held, h / 2);
+  const AircraftState& last = trajectory[static_cast<std::size_t>(held)];  // the first state outside
+  EXPECT_LT(last.tas_mps, p.model.envelope.tas_min_mps);
+  EXPECT_GT(last.tas_mps, 0.0f);
+  for (int k = held; k < h; ++k) {
+    const AircraftState& s = trajectory[static_cast<std::size_t>(k)];
+    EXPECT_EQ(s.tas_mps, last.tas_mps) << "step " << k;
+    EXPECT_EQ(s.z_m, last.z_m) << "step " << k;
+    EXPECT_TRUE(std::isfinite(s.x_m) && std::isfinite(s.y_m)) << "step " << k;
+  }
+}
+
+TEST(Rollout, ASeparationLossIsCountedFromTheStepItHappens) {
+  // Two departures side by side, 1 NM apart at the same height: lost from the first step.
+  SmcProblem p = departure_problem(6);
+  AircraftTask second = p.tasks[0];
+  second.initial.y_m += 1852.0f;
+  p.tasks.push_back(second);
+  prepare_tasks(p);
+  const std::vector<Control> level(12, Control{0.5f, 0.0f, 0.0f});
+  RolloutAircraft out[2];
+  rollout_sample(p.view(), level.data(), nullptr, out);
+  for (const RolloutAircraft& o : out) {
+    EXPECT_EQ(o.violations, kViolSeparation);
+    EXPECT_EQ(o.feasible_steps, 0);
+  }
+}
+
+TEST(SmcOptimiser, WithNoFeasiblePlanTheChosenOneHoldsLongest) {
+  // 3 kg of fuel above the operating empty mass: every plan runs dry within the horizon,
+  // the least thirsty last. Zero weights everywhere gave resampling nothing to select by
+  // and the chosen plan was any particle's (in closed loop: an arrival stalled into the
+  // ground); now the population is pulled towards the plans that hold longest.
+  const int h = 6;
+  SmcProblem p = departure_problem(h);
+  p.tasks[0].initial.mass_kg = p.perf[0].oew_kg + 3.0f;
+  prepare_tasks(p);
+  const std::vector<Control> frugal(static_cast<std::size_t>(h), Control{0.0f, 0.0f, -2.0f * kDegToRad});
+  const int frugal_held = steps_held(p, frugal);
+  ASSERT_LT(frugal_held, h) << "the test needs a problem with no feasible plan";
+  ASSERT_GT(frugal_held, 0);
+
+  // What a plan drawn uniformly holds (the old fallback).
+  std::vector<int> uniform_held;
+  for (std::uint32_t l = 0; l < 200; ++l) {
+    RngStream rng(7, RngPurpose::InitialControls, 0, 0, l, 0);
+    std::vector<Control> plan(static_cast<std::size_t>(h));
+    for (Control& c : plan) c = uniform_control(p.model.envelope, rng);
+    uniform_held.push_back(steps_held(p, plan));
+  }
+  std::sort(uniform_held.begin(), uniform_held.end());
+  ASSERT_LT(uniform_held[100], frugal_held);
+
+  SmcSettings s;
+  s.particles = 256;
+  s.iterations = 20;
+  s.warm_start = false;
+  CpuBackend backend(2);
+  const SmcResult r = run_smc(backend, p, s, 0, {}, {});
+  ASSERT_TRUE(r.status.ok) << r.status.reason;
+  EXPECT_EQ(r.best.failed_aircraft, 1);
+  EXPECT_GE(steps_held(p, r.best.controls), frugal_held);
+}
+
+}  // namespace
+}  // namespace tma
