@@ -1,6 +1,8 @@
 #include "endpoints.hpp"
 
+#include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <thread>
@@ -164,6 +166,14 @@ int Writer<Message>::matched_readers() const {
 template <class Message>
 bool Writer<Message>::wait_for_readers(int count, std::chrono::milliseconds timeout) const {
   return wait_for_count([this] { return matched_readers(); }, count, timeout);
+}
+
+template <class Message>
+bool Writer<Message>::wait_for_acknowledgments(std::chrono::nanoseconds timeout) const {
+  const auto ns = std::max<std::int64_t>(0, timeout.count());
+  const eprosima::fastrtps::Duration_t max_wait(static_cast<std::int32_t>(ns / 1000000000),
+                                                static_cast<std::uint32_t>(ns % 1000000000));
+  return impl_->writer->wait_for_acknowledgments(max_wait) == ReturnCode_t::RETCODE_OK;
 }
 
 // ---------------------------------------------------------------------------------------

@@ -49,6 +49,10 @@ class Writer {
   int matched_readers() const;
   /// Waits until at least `count` readers are matched; false on timeout.
   bool wait_for_readers(int count, std::chrono::milliseconds timeout) const;
+  /// Waits until every matched reliable reader has acknowledged every sample written so far
+  /// (a source that must not lose a sample to KEEP_LAST replacement, or that exits after its
+  /// last write); false on timeout.
+  bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) const;
 
  private:
   struct Impl;

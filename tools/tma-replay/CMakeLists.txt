@@ -1,0 +1,11 @@
+# tma-replay: a recorded day as a live feed of aircraft states over DDS.
+if(NOT TMA_DDS)
+  return()
+endif()
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+add_executable(tma-replay main.cpp progress_bar.cpp replay_feed.cpp replay_options.cpp replay_run.cpp state_message.cpp)
+target_compile_options(tma-replay PRIVATE ${TMA_WARNINGS})
+target_include_directories(tma-replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(tma-replay PRIVATE TMA_DEFAULT_QOS_FILE="${CMAKE_SOURCE_DIR}/config/service/qos.xml")
+target_link_libraries(tma-replay PRIVATE tma_adapters_replay tma_dataset_cli tma_service spdlog::spdlog CLI11::CLI11)

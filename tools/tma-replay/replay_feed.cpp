@@ -1,0 +1,20 @@
+#include "replay_feed.hpp"
+
+namespace tma::tools {
+
+ReplayFeed::ReplayFeed(const FeedSettings& s) {
+  dds::DomainSettings ds;
+  ds.domain_id = s.domain;
+  ds.qos_file = s.qos_file;
+  ds.participant_name = "tma-replay";
+  domain_ = std::make_unique<dds::Domain>(ds);
+  states_ = std::make_unique<dds::Writer<dds::StateMessage>>(*domain_, s.states_topic,
+                                                             dds::EndpointQos{"tma_states_writer", s.deadline_s});
+}
+
+ReplayFeed::~ReplayFeed() {
+  states_.reset();
+  domain_.reset();
+}
+
+} // namespace tma::tools

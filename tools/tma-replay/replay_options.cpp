@@ -1,0 +1,51 @@
+#include "replay_options.hpp"
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+namespace tma::tools {
+
+std::optional<ReplayOptions> parse_replay_options(int argc, char** argv, int& exit_code) {
+  ReplayOptions o;
+  o.qos_file = std::string(TMA_DEFAULT_QOS_FILE);
+  CLI::App app{"tma-replay: a recorded data set's flights in the TMA as live AircraftState samples over DDS, "
+               "at real time or K times faster (exit 0 done, 2 bad option or data, 3 no subscriber, 4 stopped)"};
+  DatasetCli data(app, o.data, 50.0);
+  std::string sampling = "interval";
+  app.add_option("--sampling", sampling,
+                 "interval: every flight at every update interval (interpolated); recorded: the recorded points")
+      ->check(CLI::IsMember({"interval", "recorded"}))
+      ->capture_default_str();
+  app.add_option("--interval", o.replay.interval_s, "update interval of the service (its mpc.dt_s), s")
+      ->check(CLI::Range(0.1, 600.0))->capture_default_str();
+  app.add_option("--max-gap", o.replay.max_gap_s, "interval sampling: no samples across a recorded gap longer than this, s")
+      ->check(CLI::Range(1.0, 86400.0))->capture_default_str();
+  app.add_option("--rate", o.rate, "clock rate K: K times faster than real time (the service's --rate)")
+      ->check(CLI::Range(0.01, 10000.0))->capture_default_str();
+  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
+  app.add_option("--qos", o.qos_file, "QoS profile XML")->check(CLI::ExistingFile)->capture_default_str();
+  app.add_option("--states-topic", o.states_topic)->capture_default_str();
+  app.add_option("--openap", o.openap_dir, "OpenAP data folder for the mass estimates of types other than the A320")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--wait-subscriber", o.wait_subscriber_s,
+                 "seconds to wait for a state subscriber (the service) before starting; 0: start at once")
+      ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
+  app.add_flag("--quiet", o.quiet, "no progress bar (none either when stderr is not a terminal)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    exit_code = app.exit(e);
+    return std::nullopt;
+  }
+  if (const std::string error = data.finish(); !error.empty()) {
+    std::cerr << "tma-replay: " << error << "\n";
+    exit_code = 2;
+    return std::nullopt;
+  }
+  o.replay.window = o.data.window;
+  o.replay.sampling = sampling == "recorded" ? replay::ReplaySampling::Recorded : replay::ReplaySampling::Interval;
+  return o;
+}
+
+} // namespace tma::tools
