@@ -52,10 +52,15 @@ bool Plant::begin_step(int step) {
   step_ = step;
   const std::size_t n = scenario_.aircraft.size();
   for (std::size_t i = 0; i < n; ++i) {
-    if (res_.aircraft[i].outcome == Outcome::NotEntered && scenario_.aircraft[i].entry_step == step) {
-      res_.aircraft[i].outcome = Outcome::Flying;
-      state_[i] = scenario_.aircraft[i].initial;
+    AircraftResult& r = res_.aircraft[i];
+    if (r.outcome != Outcome::NotEntered || scenario_.aircraft[i].entry_step > step) continue;
+    if (scenario_.aircraft[i].role == Role::Departure && !clear_for_departure(i)) {
+      ++r.release_delay_steps;  // held on the ground until its start is clear
+      continue;
     }
+    r.outcome = Outcome::Flying;
+    r.entry_step = step;
+    state_[i] = scenario_.aircraft[i].initial;
   }
   flying_.clear();
   for (std::size_t i = 0; i < n; ++i) {
@@ -64,6 +69,18 @@ bool Plant::begin_step(int step) {
   const bool more_to_come = std::any_of(res_.aircraft.begin(), res_.aircraft.end(),
                                         [](const AircraftResult& r) { return r.outcome == Outcome::NotEntered; });
   return !flying_.empty() || more_to_come;
+}
+
+bool Plant::clear_for_departure(std::size_t i) const {
+  // A tower releases a departure only when its start is separated from the traffic in the
+  // air, with the optimiser's planning buffer: a start inside the minima is a loss no plan
+  // can avoid (seen with an arrival going around over the runway at the release time).
+  const SeparationMinima release = planning_minima(model_.separation);
+  const AircraftState& start = scenario_.aircraft[i].initial;
+  for (std::size_t j = 0; j < state_.size(); ++j) {
+    if (res_.aircraft[j].outcome == Outcome::Flying && !separated(release, start, state_[j])) return false;
+  }
+  return true;
 }
 
 std::vector<ActiveAircraft> Plant::active() const {
@@ -170,6 +187,7 @@ SimResult Plant::finish(int steps_run) {
     res.total_fuel_kg += r.fuel_kg;
     res.landed += r.outcome == Outcome::Landed;
     res.exited += r.outcome == Outcome::Exited;
+    if (r.outcome == Outcome::NotEntered) r.failure = "never entered (departure not released)";
     res.failed += r.outcome == Outcome::Failed || r.outcome == Outcome::NotEntered;
   }
   return res;

@@ -42,8 +42,9 @@ class Plant {
   Plant(const Airport& airport, Scenario scenario, const ModelSettings& model,
         std::vector<PerformanceParams> perf_table, const PlantSettings& settings);
 
-  /// Starts step `step` (0, 1, 2, ... in order): the aircraft whose entry step it is begin
-  /// flying at their initial state. Returns false when nothing flies and nothing is left to
+  /// Starts step `step` (0, 1, 2, ... in order): the aircraft whose entry step has come begin
+  /// flying at their initial state; a departure whose start is not clear of the traffic in
+  /// the air is held (released at the first clear step, the delay recorded). Returns false when nothing flies and nothing is left to
   /// enter: the run is over.
   bool begin_step(int step);
 
@@ -69,6 +70,7 @@ class Plant {
 
  private:
   void finish_if_done(std::size_t i);
+  bool clear_for_departure(std::size_t i) const;
   int record_separation();
 
   Scenario scenario_;

@@ -20,7 +20,8 @@ struct AircraftResult {
   Role role = Role::Arrival;
   Outcome outcome = Outcome::NotEntered;
   std::string failure;            ///< why, when failed
-  int entry_step = 0;
+  int entry_step = 0;             ///< when it began flying (a held departure: its release)
+  int release_delay_steps = 0;    ///< departures: steps held for traffic past the scheduled entry
   int finish_step = -1;
   double fuel_kg = 0;
   double time_in_tma_s = 0;

@@ -7,5 +7,6 @@ tma_add_test(test_core
     test_flow_field.cpp
     test_infeasible.cpp
     test_optimiser.cpp
+    test_plant_release.cpp
     test_resampling.cpp
   LIBS tma_core)

@@ -43,6 +43,7 @@ void write_results_json(const std::string& path, const RunInfo& info, const SimR
     o["outcome"] = outcome_name(a.outcome);
     if (!a.failure.empty()) o["failure"] = a.failure;
     o["entry_step"] = a.entry_step;
+    if (a.role == Role::Departure) o["release_delay_steps"] = a.release_delay_steps;
     o["finish_step"] = a.finish_step;
     o["fuel_kg"] = a.fuel_kg;
     o["time_in_tma_s"] = a.time_in_tma_s;
@@ -89,6 +90,7 @@ void print_summary(std::ostream& out, const RunInfo& info, const SimResult& r) {
     if (a.role == Role::Departure && a.outcome == Outcome::Exited) out << std::setprecision(1) << a.final_bearing_error_deg;
     else out << "-";
     if (!a.failure.empty()) out << "  (" << a.failure << ")";
+    if (a.release_delay_steps > 0) out << "  (held " << a.release_delay_steps << " steps for traffic)";
     out << "\n";
   }
   double min_sep = std::numeric_limits<double>::infinity();
