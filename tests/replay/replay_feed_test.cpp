@@ -31,11 +31,7 @@ using namespace std::chrono_literals;
 class StateRecorder {
  public:
   explicit StateRecorder(int domain) {
-    dds::DomainSettings s;
-    s.domain_id = domain;
-    s.qos_file = source_file("config/service/qos.xml");
-    s.participant_name = "test-recorder";
-    domain_ = std::make_unique<dds::Domain>(s);
+    domain_ = test_domain(domain, "test-recorder");
     dds::ReaderHandlers<dds::StateMessage> h;
     h.on_sample = [this](dds::StateMessage&& m) { samples.push(std::move(m)); };
     h.on_disposed = [this](const std::string& id) { disposed.push(id); };

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "adapters/dds/domain.hpp"
 #include "child_process.hpp"
 
 namespace tma::testing {
@@ -19,6 +20,15 @@ inline std::string source_file(const std::string& rel) { return std::string(TMA_
 constexpr double kBusyHourStartS = 1583168400.0;  // 2020-03-02T17:00:00Z
 
 /// Options in `extra` replace the defaults of the same name.
+
+/// A participant of a test's own on the project's QoS profiles.
+inline std::unique_ptr<dds::Domain> test_domain(int domain, const std::string& name) {
+  dds::DomainSettings s;
+  s.domain_id = domain;
+  s.qos_file = source_file("config/service/qos.xml");
+  s.participant_name = name;
+  return std::make_unique<dds::Domain>(s);
+}
 
 inline std::unique_ptr<ChildProcess> start_replay(int domain, double from_s, double to_s, double rate,
                                                   const std::string& log, std::vector<std::string> extra = {}) {

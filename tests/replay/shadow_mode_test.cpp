@@ -26,11 +26,7 @@ using namespace std::chrono_literals;
 class ShadowDisplay {
  public:
   explicit ShadowDisplay(int domain) {
-    dds::DomainSettings s;
-    s.domain_id = domain;
-    s.qos_file = source_file("config/service/qos.xml");
-    s.participant_name = "test-shadow-display";
-    domain_ = std::make_unique<dds::Domain>(s);
+    domain_ = test_domain(domain, "test-shadow-display");
     dds::ReaderHandlers<dds::AdvisoryMessage> ah;
     ah.on_sample = [this](dds::AdvisoryMessage&& a) { advisories.push(std::move(a)); };
     advisories_ = std::make_unique<dds::Reader<dds::AdvisoryMessage>>(
@@ -86,6 +82,8 @@ struct ShadowFigures {
   long unflagged_fallbacks = 0; ///< a plan not solved in its update without the fallback flag
   int updates = 0;
   int deadlines_met = 0;
+  int stopped_early = 0;        ///< updates the anytime optimiser cut at its budget
+  int min_iterations = 0;       ///< fewest iterations of an update with traffic
   int status_mismatches = 0;    ///< updates whose status says advisories != active aircraft
   double solve_ms_max = 0;
   double wall_s = 0;
@@ -122,7 +120,10 @@ ShadowFigures run_shadow(int domain, double from_s, double to_s, double rate) {
     f.deadlines_met += s.deadline_met;
     f.status_mismatches += s.advisories != s.active_aircraft;
     f.solve_ms_max = std::max(f.solve_ms_max, s.solve_ms);
-    if (s.active_aircraft > 0) by_picture_time[s.picture_time_s].push_back(s);
+    if (s.active_aircraft == 0) continue;
+    f.stopped_early += s.stopped_early;
+    f.min_iterations = by_picture_time.empty() ? s.iterations : std::min(f.min_iterations, s.iterations);
+    by_picture_time[s.picture_time_s].push_back(s);
   }
   std::map<std::uint32_t, std::map<std::string, dds::AdvisoryMessage>> by_update;
   for (dds::AdvisoryMessage& a : display.advisories.items()) {
@@ -151,7 +152,8 @@ ShadowFigures run_shadow(int domain, double from_s, double to_s, double rate) {
   std::cout << "shadow mode " << (to_s - from_s) / 60 << " min at " << rate << "x: " << f.ticks << " intervals, "
             << f.aircraft_intervals << " aircraft-intervals, " << f.advised << " advised (" << f.solved << " solved, "
             << f.fallbacks << " flagged fallbacks), " << f.ticks_advised << " intervals fully advised; " << f.updates
-            << " updates, deadline met in " << f.deadlines_met << ", max solve " << f.solve_ms_max << " ms; wall "
+            << " updates, deadline met in " << f.deadlines_met << ", stopped at the budget in " << f.stopped_early
+            << ", fewest iterations " << f.min_iterations << ", max solve " << f.solve_ms_max << " ms; wall "
             << f.wall_s << " s\n"
             << replay->output();
   return f;

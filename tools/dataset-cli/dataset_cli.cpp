@@ -1,5 +1,6 @@
 #include "dataset_cli.hpp"
 
+#include <iostream>
 #include <optional>
 #include <stdexcept>
 
@@ -74,6 +75,21 @@ std::string DatasetCli::finish() {
     o_.dataset.json.track_key.clear();
   }
   return {};
+}
+
+bool DatasetCli::parse(CLI::App& app, int argc, char** argv, const char* tool, int& exit_code) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    exit_code = app.exit(e);
+    return false;
+  }
+  if (const std::string error = finish(); !error.empty()) {
+    std::cerr << tool << ": " << error << "\n";
+    exit_code = 2;
+    return false;
+  }
+  return true;
 }
 
 } // namespace tma::tools

@@ -29,6 +29,9 @@ class DatasetCli {
   DatasetCli(CLI::App& app, DatasetOptions& options, double default_radius_km);
   /// After CLI::App::parse. Returns an error naming the option and what it allows, or "".
   std::string finish();
+  /// Parses argv into `app` and finishes. False after printing help or a usage error
+  /// (prefixed with `tool`), with `exit_code` set to what main should return.
+  bool parse(CLI::App& app, int argc, char** argv, const char* tool, int& exit_code);
 
  private:
   DatasetOptions& o_;

@@ -1,7 +1,5 @@
 #include "replay_options.hpp"
 
-#include <iostream>
-
 #include <CLI/CLI.hpp>
 
 namespace tma::tools {
@@ -32,17 +30,7 @@ std::optional<ReplayOptions> parse_replay_options(int argc, char** argv, int& ex
                  "seconds to wait for a state subscriber (the service) before starting; 0: start at once")
       ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
   app.add_flag("--quiet", o.quiet, "no progress bar (none either when stderr is not a terminal)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    exit_code = app.exit(e);
-    return std::nullopt;
-  }
-  if (const std::string error = data.finish(); !error.empty()) {
-    std::cerr << "tma-replay: " << error << "\n";
-    exit_code = 2;
-    return std::nullopt;
-  }
+  if (!data.parse(app, argc, argv, "tma-replay", exit_code)) return std::nullopt;
   o.replay.window = o.data.window;
   o.replay.sampling = sampling == "recorded" ? replay::ReplaySampling::Recorded : replay::ReplaySampling::Interval;
   return o;

@@ -1,7 +1,5 @@
 #include "tracks_options.hpp"
 
-#include <iostream>
-
 #include <CLI/CLI.hpp>
 
 namespace tma::tools {
@@ -17,17 +15,7 @@ std::optional<TracksOptions> parse_tracks_options(int argc, char** argv, int& ex
       ->capture_default_str();
   app.add_option("--csv", o.csv_out, "write the selected flights to this CSV file");
   app.add_flag("--quiet", o.quiet, "print the summary only");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    exit_code = app.exit(e);
-    return std::nullopt;
-  }
-  if (const std::string error = data.finish(); !error.empty()) {
-    std::cerr << "tma-tracks: " << error << "\n";
-    exit_code = 2;
-    return std::nullopt;
-  }
+  if (!data.parse(app, argc, argv, "tma-tracks", exit_code)) return std::nullopt;
   o.select = select == "active" ? traffic::WindowSelect::Active : traffic::WindowSelect::Entered;
   return o;
 }
