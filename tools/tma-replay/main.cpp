@@ -76,9 +76,9 @@ int run(tools::ReplayOptions& o, service::StopSignal& stop) {
     }
     if (stop.requested()) return 4;
     if (feed.states().matched_readers() < 1) {
-      spdlog::error("no subscriber matched '{}' on domain {} within {} s (a service with another --rate or interval "
-                    "asks for another Deadline and does not match)",
-                    o.states_topic, o.domain, o.wait_subscriber_s);
+      spdlog::error("no subscriber matched '{}' on domain {} within {} s (a service that asks for a shorter Deadline "
+                    "than interval / rate = {} s, i.e. runs faster or on a shorter interval, does not match)",
+                    o.states_topic, o.domain, o.wait_subscriber_s, fs.deadline_s);
       return 3;
     }
   }
