@@ -4,7 +4,7 @@ airport: ../airports/egkk.yaml
 solver: ../solver/cpu.yaml
 independent: true   # each aircraft is simulated alone, as in the report
 max_steps: 200
-wind: {kind: iid, iid_sigma_mps: 2.0}
+wind: {kind: correlated}  # Lymperopoulos-Lygeros field, report defaults (SPEC E9)
 aircraft:
   - {id: ARR000, role: arrival, type: A320, entry_step: 0, entry_bearing_deg: 0}
   - {id: ARR030, role: arrival, type: A320, entry_step: 0, entry_bearing_deg: 30}

@@ -4,7 +4,7 @@ airport: ../airports/egkk.yaml
 solver: ../solver/cpu.yaml
 independent: true   # each aircraft is simulated alone, as in the report
 max_steps: 200
-wind: {kind: iid, iid_sigma_mps: 2.0}
+wind: {kind: correlated}  # Lymperopoulos-Lygeros field, report defaults (SPEC E9)
 aircraft:
   - {id: DEP000, role: departure, type: A320, entry_step: 0, desired_bearing_deg: 0}
   - {id: DEP030, role: departure, type: A320, entry_step: 0, desired_bearing_deg: 30}

@@ -5,7 +5,7 @@ name: head-on
 airport: ../airports/report_tma.yaml
 solver: ../solver/cpu.yaml
 max_steps: 80
-wind: {kind: iid, iid_sigma_mps: 2.0}
+wind: {kind: correlated}  # Lymperopoulos-Lygeros field, report defaults (SPEC E9)
 aircraft:
   - id: WEST
     role: departure

@@ -7,7 +7,7 @@ name: mixed
 airport: ../airports/report_tma.yaml
 solver: ../solver/cpu.yaml
 max_steps: 300
-wind: {kind: iid, iid_sigma_mps: 2.0}
+wind: {kind: correlated}  # Lymperopoulos-Lygeros field, report defaults (SPEC E9)
 aircraft:
   - {id: ARR01, role: arrival, type: A320, entry_step: 0, entry_bearing_deg: 90}
   - {id: DEP01, role: departure, type: A320, entry_step: 5, desired_bearing_deg: 270}

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "atmosphere.hpp"
+#include "control_trig.hpp"
 #include "hd.hpp"
 #include "performance_params.hpp"
 
@@ -15,11 +16,11 @@ enum class AeroConfig : int { Clean = 0, Approach = 1, ApproachGearDown = 2 };
 /// Drag (N) for level-equivalent lift m g cos(gamma) (data README "Clean drag"); in a
 /// coordinated turn the lift is m g cos(gamma) / cos(phi) (SPEC C3).
 TMA_HD inline real drag_n(const PerformanceParams& p, AeroConfig cfg, real mass_kg, real tas_mps,
-                          const Air& air, real climb_rad, real bank_rad) {
+                          const Air& air, const ControlTrig& trig) {
   const real rho = air.density;
   real qs = 0.5f * rho * tas_mps * tas_mps * p.wing_area_m2;
   qs = qs > 1e-3f ? qs : 1e-3f;
-  const real lift = mass_kg * kG0 * std::cos(climb_rad) / std::cos(bank_rad);
+  const real lift = mass_kg * kG0 * trig.cos_climb / trig.cos_bank;
   const real cl = lift / qs;
   real cd0 = p.cd0;
   real k = p.k;
@@ -29,6 +30,11 @@ TMA_HD inline real drag_n(const PerformanceParams& p, AeroConfig cfg, real mass_
     if (cfg == AeroConfig::ApproachGearDown) cd0 += p.cd0_gear;
   }
   return (cd0 + k * cl * cl) * qs;
+}
+
+TMA_HD inline real drag_n(const PerformanceParams& p, AeroConfig cfg, real mass_kg, real tas_mps,
+                          const Air& air, real climb_rad, real bank_rad) {
+  return drag_n(p, cfg, mass_kg, tas_mps, air, control_trig(climb_rad, bank_rad));
 }
 
 TMA_HD inline real drag_n(const PerformanceParams& p, AeroConfig cfg, real mass_kg, real tas_mps, real h_m,

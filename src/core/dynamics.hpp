@@ -38,14 +38,14 @@ struct StepResult {
 ///   z += dt v sin gamma,  v += dt ((T - D)/m - g sin gamma),
 ///   chi += dt L sin(phi) / (m v) = dt g tan(phi) cos(gamma) / v,  m -= dt FF(T).
 TMA_HD inline StepResult step_dynamics(const PerformanceParams& p, AeroConfig cfg,
-                                       const AircraftState& s, const Control& c, Wind w,
-                                       real dt_s) {
+                                       const AircraftState& s, const Control& c, const ControlTrig& trig,
+                                       Wind w, real dt_s) {
   const Air air = isa_air(s.z_m);
   const ThrustLimits lim = thrust_limits(p, s.tas_mps, s.z_m, air);
   const real thrust = thrust_from_throttle(lim, c.throttle);
-  const real drag = drag_n(p, cfg, s.mass_kg, s.tas_mps, air, c.climb_rad, c.bank_rad);
-  const real cos_g = std::cos(c.climb_rad);
-  const real sin_g = std::sin(c.climb_rad);
+  const real drag = drag_n(p, cfg, s.mass_kg, s.tas_mps, air, trig);
+  const real cos_g = trig.cos_climb;
+  const real sin_g = trig.sin_climb;
   const real v = s.tas_mps > 1.0f ? s.tas_mps : 1.0f;
   const real fuel = dt_s * fuel_flow_kgps(p, thrust);
   StepResult r;
@@ -53,11 +53,17 @@ TMA_HD inline StepResult step_dynamics(const PerformanceParams& p, AeroConfig cf
   r.next.y_m = s.y_m + dt_s * (s.tas_mps * std::sin(s.chi_rad) * cos_g + w.v_mps);
   r.next.z_m = s.z_m + dt_s * s.tas_mps * sin_g;
   r.next.tas_mps = s.tas_mps + dt_s * ((thrust - drag) / s.mass_kg - kG0 * sin_g);
-  r.next.chi_rad = wrap_pi(s.chi_rad + dt_s * kG0 * std::tan(c.bank_rad) * cos_g / v);
+  r.next.chi_rad = wrap_pi(s.chi_rad + dt_s * kG0 * trig.tan_bank * cos_g / v);
   r.next.mass_kg = s.mass_kg - fuel;
   r.thrust_n = thrust;
   r.fuel_kg = fuel;
   return r;
+}
+
+TMA_HD inline StepResult step_dynamics(const PerformanceParams& p, AeroConfig cfg,
+                                       const AircraftState& s, const Control& c, Wind w,
+                                       real dt_s) {
+  return step_dynamics(p, cfg, s, c, control_trig(c), w, dt_s);
 }
 
 } // namespace tma

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "aircraft_state.hpp"
+#include "control_trig.hpp"
 #include "costs/approach_speed.hpp"
 #include "costs/arrival_heading.hpp"
 #include "costs/departure_altitude.hpp"
@@ -79,11 +80,13 @@ TMA_HD inline bool accumulate_step_terms(const ProblemView& pv, const AircraftTa
 }
 
 /// The body of the aircraft loop: predicted step k (0-based) of aircraft i, at time t_s,
-/// under the realisation `ws` (nullptr: the nominal wind). Both backends call it, the CPU
-/// from rollout_sample's aircraft loop, the GPU from one lane per aircraft.
+/// under the realisation `ws` (nullptr: the nominal wind). `trig` holds control_trig of
+/// each control, laid out as `controls` (nullptr: computed here). Both backends call it
+/// through rollout_sample.
 TMA_HD inline void rollout_aircraft_step(const ProblemView& pv, int i, int k, const Control* controls,
-                                         const WindState* ws, real t_s, bool landed_before, AircraftState& s,
-                                         TermSums& sums, RolloutAircraft& out) {
+                                         const ControlTrig* trig, const WindState* ws, real t_s,
+                                         bool landed_before, AircraftState& s, TermSums& sums,
+                                         RolloutAircraft& out) {
   const AircraftTask& t = pv.tasks[i];
   if (landed_before) {  // report 3.10: a landed arrival scores 1 for the rest
     sums.a += 1.0f;
@@ -93,11 +96,13 @@ TMA_HD inline void rollout_aircraft_step(const ProblemView& pv, int i, int k, co
   }
   if (has_left_envelope(out)) return;
   const PerformanceParams& perf = pv.perf[t.perf_index];
-  const Control c = controls[i * pv.model.horizon + k];
+  const int at = i * pv.model.horizon + k;
+  const Control c = controls[at];
+  const ControlTrig ct = trig != nullptr ? trig[at] : control_trig(c);
   const Wind w = ws != nullptr ? wind_at(pv.wind, *ws, s.x_m, s.y_m, s.z_m, t_s)
                                : wind_nominal_at(pv.wind.nominal, s.z_m, t_s);
   const AeroConfig cfg = aero_config_for(pv.model.approach, t.role, pv.arrival_runway, s);
-  const StepResult r = step_dynamics(perf, cfg, s, c, w, pv.model.dt_s);
+  const StepResult r = step_dynamics(perf, cfg, s, c, ct, w, pv.model.dt_s);
   s = r.next;
   sums.burn_kg += r.fuel_kg;
   note_violations(out, check_control_envelope(pv.model.envelope, c) | check_state_envelope(pv.model.envelope, s, perf.oew_kg),
@@ -114,10 +119,12 @@ TMA_HD inline CostBreakdown rollout_aircraft_costs(const ProblemView& pv, int i,
                                  : departure_objective(pv.model.departure_weights, sums, pv.model.horizon, fuel_term);
 }
 
-/// Runs one sample. `controls` holds n_aircraft * H controls, aircraft-major. `rng` drives
-/// the disturbance; pass nullptr for the nominal (forecast-only) trajectory.
+/// Runs one sample. `controls` holds n_aircraft * H controls, aircraft-major, and `trig`
+/// their control_trig in the same layout (nullptr: computed per step). `rng` drives the
+/// disturbance; pass nullptr for the nominal (forecast-only) trajectory.
 TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls, RngStream* rng,
-                                  RolloutAircraft* out, RolloutRecord record = RolloutRecord{}) {
+                                  RolloutAircraft* out, RolloutRecord record = RolloutRecord{},
+                                  const ControlTrig* trig = nullptr) {
   const int n = pv.n_aircraft;
   const int h = pv.model.horizon;
   const real dt = pv.model.dt_s;
@@ -140,8 +147,8 @@ TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls
     }
     const real t_s = pv.start_time_s + static_cast<real>(k) * dt;  // start of predicted step k+1
     for (int i = 0; i < n; ++i) {
-      rollout_aircraft_step(pv, i, k, controls, rng != nullptr ? &ws : nullptr, t_s, landed_before[i], s[i], sums[i],
-                            out[i]);
+      rollout_aircraft_step(pv, i, k, controls, trig, rng != nullptr ? &ws : nullptr, t_s, landed_before[i], s[i],
+                            sums[i], out[i]);
       if (record.trajectory != nullptr && !landed_before[i]) record.trajectory[i * h + k] = s[i];
     }
     // Binary constraints among aircraft still flying at this step (report eq. avoidance):

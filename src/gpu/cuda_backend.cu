@@ -80,10 +80,17 @@ __global__ void init_controls_kernel(ProblemView pv, int particles, int warm_par
   }
 }
 
+/// control_trig of every particle's controls, once per iteration: the samples share them.
+__global__ void control_trig_kernel(const Control* controls, std::size_t count, ControlTrig* trig) {
+  const std::size_t at = static_cast<std::size_t>(blockIdx.x) * blockDim.x + threadIdx.x;
+  if (at < count) trig[at] = control_trig(controls[at]);
+}
+
 /// Algorithm 1 inner loop, one warp per particle: the lanes share the particle's
 /// SampleSchedule(J) samples, each accumulating per-aircraft log J_T; a failure anywhere
 /// makes that aircraft's weight zero (-inf). Log-weights are reduced with shuffles.
-__global__ void evaluate_kernel(ProblemView pv, const Control* controls, int particles, std::uint64_t seed,
+__global__ void evaluate_kernel(ProblemView pv, const Control* controls, const ControlTrig* trig, int particles,
+                                std::uint64_t seed,
                                 std::uint32_t update, int iteration, int samples, double* log_w,
                                 double* survival) {
   const int warp = (blockIdx.x * blockDim.x + threadIdx.x) / kWarp;
@@ -91,6 +98,7 @@ __global__ void evaluate_kernel(ProblemView pv, const Control* controls, int par
   if (warp >= particles) return;
   const int n = pv.n_aircraft, h = pv.model.horizon;
   const Control* c = controls + static_cast<std::size_t>(warp) * n * h;
+  const ControlTrig* ct = trig + static_cast<std::size_t>(warp) * n * h;
   double lw[kMaxAircraft];
   int held[kMaxAircraft];
   for (int i = 0; i < n; ++i) {
@@ -101,7 +109,7 @@ __global__ void evaluate_kernel(ProblemView pv, const Control* controls, int par
   for (int s = lane; s < samples; s += kWarp) {
     RngStream rng(seed, RngPurpose::Disturbance, update, static_cast<std::uint32_t>(iteration),
                   static_cast<std::uint32_t>(warp), static_cast<std::uint32_t>(s));
-    rollout_sample(pv, c, &rng, out);
+    rollout_sample(pv, c, &rng, out, RolloutRecord{}, ct);
     for (int i = 0; i < n; ++i) {
       held[i] += out[i].feasible_steps;
       if (out[i].violations != 0) lw[i] = -INFINITY;
@@ -255,6 +263,7 @@ struct CudaBackend::Impl {
   DeviceArray<PerformanceParams> perf;
   DeviceArray<real> wind;
   DeviceArray<Control> controls, scratch, warm;
+  DeviceArray<ControlTrig> trig;  ///< control_trig of controls
   DeviceArray<unsigned char> warm_mask;
   DeviceArray<double> log_w, survival, cdf;
   DeviceArray<int> best_index;
@@ -311,6 +320,7 @@ BackendStatus CudaBackend::load(const SmcProblem& problem, const SmcSettings& se
   TMA_TRY(check(m.wind.resize(wind_storage.size() > 0 ? wind_storage.size() : 1), "cudaMalloc wind"));
   TMA_TRY(check(m.controls.resize(particles * stride), "cudaMalloc controls"));
   TMA_TRY(check(m.scratch.resize(particles * stride), "cudaMalloc scratch"));
+  TMA_TRY(check(m.trig.resize(particles * stride), "cudaMalloc control trig"));
   TMA_TRY(check(m.warm.resize(stride), "cudaMalloc warm"));
   TMA_TRY(check(m.warm_mask.resize(static_cast<std::size_t>(m.n)), "cudaMalloc warm mask"));
   TMA_TRY(check(m.log_w.resize(particles * static_cast<std::size_t>(m.n)), "cudaMalloc log weights"));
@@ -351,7 +361,12 @@ BackendStatus CudaBackend::evaluate(int iteration, int samples) {
   const int block = m.cfg.evaluate_block_size;
   const int warps_per_block = block / kWarp;
   const int grid = blocks_for(m.settings.particles, warps_per_block);
-  evaluate_kernel<<<grid, block>>>(m.view, m.controls.get(), m.settings.particles, m.settings.seed, m.update,
+  const std::size_t count = m.controls.size();
+  const int tpb = m.threads_per_particle_kernel;
+  control_trig_kernel<<<blocks_for(static_cast<int>(count), tpb), tpb>>>(m.controls.get(), count, m.trig.get());
+  TMA_TRY(check(cudaGetLastError(), "control_trig_kernel launch"));
+  evaluate_kernel<<<grid, block>>>(m.view, m.controls.get(), m.trig.get(), m.settings.particles, m.settings.seed,
+                                   m.update,
                                    iteration, samples, m.log_w.get(), m.survival.get());
   TMA_TRY(check(cudaGetLastError(), "evaluate_kernel launch"));
   m.last_iteration = iteration;

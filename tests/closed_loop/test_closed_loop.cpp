@@ -1,5 +1,7 @@
 // Closed loop (tma-sim): the report's single-aircraft sets land and leave on the report's
-// TMA and on Gatwick's runway, a head-on pair keeps separation, and runs reproduce.
+// TMA and on Gatwick's runway, a head-on pair keeps separation, and runs reproduce. Every
+// scenario flies in the Lymperopoulos-Lygeros wind field at the report's defaults: the
+// optimiser plans over its realisations, the plant flies its own.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -86,7 +88,7 @@ TEST(ClosedLoop, SameSeedSameTrajectoryWhateverTheThreadCount) {
 
 // The committed mixed scenario (10 arrivals, 10 departures over 100 steps): every aircraft
 // lands or exits with no separation loss in the plant on at least 9 of 10 seeds (optimiser
-// and plant wind seeds both vary).
+// and plant wind seeds both vary). Measured at commit "Plant: hold a departure": 10 of 10.
 TEST(ClosedLoop, MixedScenarioLandsAndExitsEveryAircraftOnNineOfTenSeeds) {
   int successes = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {

@@ -13,26 +13,10 @@
 #include "core/rollout.hpp"
 #include "core/smc_kernels.hpp"
 #include "core/smc_optimiser.hpp"
+#include "test_problems.hpp"
 
 namespace tma {
 namespace {
-
-/// One departure in calm air at 2,000 m and 150 m/s.
-SmcProblem departure_problem(int horizon) {
-  SmcProblem p;
-  p.perf = {a320_performance()};
-  p.model.horizon = horizon;
-  p.model.envelope.low_altitude_speed_limit = false;
-  AircraftTask t;
-  t.role = Role::Departure;
-  t.initial.x_m = -3000, t.initial.z_m = 2000, t.initial.tas_mps = 150, t.initial.chi_rad = kPi;
-  t.initial.mass_kg = 70000;
-  t.desired_bearing_rad = kPi;
-  t.target_alt_m = 11000;
-  p.tasks = {t};
-  prepare_tasks(p);
-  return p;
-}
 
 /// Steps the plan holds in the nominal rollout (H when it is feasible throughout).
 int steps_held(const SmcProblem& p, const std::vector<Control>& plan) {
@@ -45,7 +29,7 @@ TEST(Rollout, AnAircraftThatStallsIsNotIntegratedPastItsEnvelope) {
   // Idle thrust in the steepest climb for five minutes: the speed falls through v_min
   // within a few steps. Integrating on used to run the TAS through zero and on to -1e15.
   const int h = 30;
-  const SmcProblem p = departure_problem(h);
+  const SmcProblem p = calm_departure_problem(h);
   const std::vector<Control> stall(static_cast<std::size_t>(h), Control{0.0f, 0.0f, p.model.envelope.climb_max_rad});
   std::vector<AircraftState> trajectory(static_cast<std::size_t>(h));
   RolloutAircraft out[1];
@@ -69,7 +53,7 @@ TEST(Rollout, AnAircraftThatStallsIsNotIntegratedPastItsEnvelope) {
 
 TEST(Rollout, ASeparationLossIsCountedFromTheStepItHappens) {
   // Two departures side by side, 1 NM apart at the same height: lost from the first step.
-  SmcProblem p = departure_problem(6);
+  SmcProblem p = calm_departure_problem(6);
   AircraftTask second = p.tasks[0];
   second.initial.y_m += 1852.0f;
   p.tasks.push_back(second);
@@ -89,7 +73,7 @@ TEST(SmcOptimiser, WithNoFeasiblePlanTheChosenOneHoldsLongest) {
   // and the chosen plan was any particle's (in closed loop: an arrival stalled into the
   // ground); now the population is pulled towards the plans that hold longest.
   const int h = 6;
-  SmcProblem p = departure_problem(h);
+  SmcProblem p = calm_departure_problem(h);
   p.tasks[0].initial.mass_kg = p.perf[0].oew_kg + 3.0f;
   prepare_tasks(p);
   const std::vector<Control> frugal(static_cast<std::size_t>(h), Control{0.0f, 0.0f, -2.0f * kDegToRad});

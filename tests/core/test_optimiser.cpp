@@ -8,6 +8,7 @@
 #include "core/performance.hpp"
 #include "core/rollout.hpp"
 #include "core/smc_optimiser.hpp"
+#include "test_problems.hpp"
 
 namespace tma {
 namespace {
@@ -15,18 +16,8 @@ namespace {
 /// One departure, calm air, whose only objective is the altitude term: the optimum is to
 /// climb at gamma_max at every step (the higher, the closer to a far target).
 SmcProblem climb_problem() {
-  SmcProblem p;
-  p.perf = {a320_performance()};
+  SmcProblem p = calm_departure_problem();
   p.model.departure_weights = DepartureWeights{0.0f, 0.0f, 1.0f, 0.0f};
-  p.model.envelope.low_altitude_speed_limit = false;
-  AircraftTask t;
-  t.role = Role::Departure;
-  t.initial.x_m = -3000, t.initial.z_m = 2000, t.initial.tas_mps = 150, t.initial.chi_rad = kPi;
-  t.initial.mass_kg = 70000;
-  t.desired_bearing_rad = kPi;
-  t.target_alt_m = 11000;
-  p.tasks = {t};
-  prepare_tasks(p);
   return p;
 }
 
