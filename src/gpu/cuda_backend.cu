@@ -2,6 +2,7 @@
 
 #include <cuda_runtime.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -88,44 +89,47 @@ __global__ void control_trig_kernel(const Control* controls, std::size_t count, 
 
 /// Algorithm 1 inner loop, one warp per particle: the lanes share the particle's
 /// SampleSchedule(J) samples, each accumulating per-aircraft log J_T; a failure anywhere
-/// makes that aircraft's weight zero (-inf). Log-weights are reduced with shuffles.
+/// makes that aircraft's weight zero (-inf). Log-weights are reduced with shuffles. Each warp
+/// takes particles warp, warp + W, ... for the W warps launched, so the launch may hold
+/// fewer warps than particles (CudaBackendSettings::evaluate_warps_per_sm).
 __global__ void evaluate_kernel(ProblemView pv, const Control* controls, const ControlTrig* trig, int particles,
-                                std::uint64_t seed,
-                                std::uint32_t update, int iteration, int samples, double* log_w,
+                                std::uint64_t seed, std::uint32_t update, int iteration, int samples, double* log_w,
                                 double* survival) {
-  const int warp = (blockIdx.x * blockDim.x + threadIdx.x) / kWarp;
+  const int first = (blockIdx.x * blockDim.x + threadIdx.x) / kWarp;
+  const int warps = gridDim.x * blockDim.x / kWarp;
   const int lane = threadIdx.x % kWarp;
-  if (warp >= particles) return;
   const int n = pv.n_aircraft, h = pv.model.horizon;
-  const Control* c = controls + static_cast<std::size_t>(warp) * n * h;
-  const ControlTrig* ct = trig + static_cast<std::size_t>(warp) * n * h;
   double lw[kMaxAircraft];
   int held[kMaxAircraft];
-  for (int i = 0; i < n; ++i) {
-    lw[i] = 0.0;
-    held[i] = 0;
-  }
   RolloutAircraft out[kMaxAircraft];
-  for (int s = lane; s < samples; s += kWarp) {
-    RngStream rng(seed, RngPurpose::Disturbance, update, static_cast<std::uint32_t>(iteration),
-                  static_cast<std::uint32_t>(warp), static_cast<std::uint32_t>(s));
-    rollout_sample(pv, c, &rng, out, RolloutRecord{}, ct);
+  for (int particle = first; particle < particles; particle += warps) {
+    const Control* c = controls + static_cast<std::size_t>(particle) * n * h;
+    const ControlTrig* ct = trig + static_cast<std::size_t>(particle) * n * h;
     for (int i = 0; i < n; ++i) {
-      held[i] += out[i].feasible_steps;
-      if (out[i].violations != 0) lw[i] = -INFINITY;
-      else lw[i] += log(fmax(static_cast<double>(out[i].total), kMinScore));
+      lw[i] = 0.0;
+      held[i] = 0;
     }
-  }
-  for (int i = 0; i < n; ++i) {
-    double v = lw[i];
-    int steps = held[i];
-    for (int offset = kWarp / 2; offset > 0; offset /= 2) {
-      v += __shfl_down_sync(0xffffffffu, v, offset);
-      steps += __shfl_down_sync(0xffffffffu, steps, offset);
+    for (int s = lane; s < samples; s += kWarp) {
+      RngStream rng(seed, RngPurpose::Disturbance, update, static_cast<std::uint32_t>(iteration),
+                    static_cast<std::uint32_t>(particle), static_cast<std::uint32_t>(s));
+      rollout_sample(pv, c, &rng, out, RolloutRecord{}, ct);
+      for (int i = 0; i < n; ++i) {
+        held[i] += out[i].feasible_steps;
+        if (out[i].violations != 0) lw[i] = -INFINITY;
+        else lw[i] += log(fmax(static_cast<double>(out[i].total), kMinScore));
+      }
     }
-    if (lane == 0) {
-      log_w[static_cast<std::size_t>(warp) * n + i] = v;
-      survival[static_cast<std::size_t>(warp) * n + i] = steps;
+    for (int i = 0; i < n; ++i) {
+      double v = lw[i];
+      int steps = held[i];
+      for (int offset = kWarp / 2; offset > 0; offset /= 2) {
+        v += __shfl_down_sync(0xffffffffu, v, offset);
+        steps += __shfl_down_sync(0xffffffffu, steps, offset);
+      }
+      if (lane == 0) {
+        log_w[static_cast<std::size_t>(particle) * n + i] = v;
+        survival[static_cast<std::size_t>(particle) * n + i] = steps;
+      }
     }
   }
 }
@@ -254,6 +258,7 @@ struct CudaBackend::Impl {
   CudaBackendSettings cfg;
   BackendStatus status;
   int threads_per_particle_kernel = 128;
+  int sm_count = 1;
   SmcSettings settings;
   std::uint32_t update = 0;
   int n = 0, h = 0;
@@ -285,6 +290,8 @@ CudaBackend::CudaBackend(CudaBackendSettings settings) : impl_(std::make_unique<
   }
   impl_->status = impl_->select();
   if (!impl_->status.ok) return;
+  cudaDeviceProp prop{};
+  if (cudaGetDeviceProperties(&prop, settings.device) == cudaSuccess) impl_->sm_count = prop.multiProcessorCount;
   // Launch size of the per-particle kernels from the device's occupancy calculator.
   int min_grid = 0, block = 0;
   if (cudaOccupancyMaxPotentialBlockSize(&min_grid, &block, resample_perturb_kernel) == cudaSuccess && block > 0) {
@@ -360,7 +367,10 @@ BackendStatus CudaBackend::evaluate(int iteration, int samples) {
   if (!m.status.ok) return m.status;
   const int block = m.cfg.evaluate_block_size;
   const int warps_per_block = block / kWarp;
-  const int grid = blocks_for(m.settings.particles, warps_per_block);
+  int grid = blocks_for(m.settings.particles, warps_per_block);
+  if (m.cfg.evaluate_warps_per_sm > 0) {  // fewer, longer-lived warps: less local memory in flight per SM
+    grid = std::min(grid, std::max(1, m.sm_count * m.cfg.evaluate_warps_per_sm / warps_per_block));
+  }
   const std::size_t count = m.controls.size();
   const int tpb = m.threads_per_particle_kernel;
   control_trig_kernel<<<blocks_for(static_cast<int>(count), tpb), tpb>>>(m.controls.get(), count, m.trig.get());

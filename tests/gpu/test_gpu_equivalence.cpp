@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "core/cpu_backend.hpp"
 #include "core/entry_states.hpp"
@@ -105,17 +106,21 @@ SmcProblem fleet(int arrivals, int departures) {
   return p;
 }
 
-// A small fleet and one over a warp's width of aircraft.
-class GpuWeights : public ::testing::TestWithParam<std::pair<int, int>> {};
+// A small fleet and one over a warp's width of aircraft (arrivals, departures), with one warp
+// per particle or (third value > 0) that many resident warps per SM, each taking several.
+class GpuWeights : public ::testing::TestWithParam<std::tuple<int, int, int>> {};
 
 TEST_P(GpuWeights, MatchTheCpuForTheSameControlsAndRandomNumbers) {
   SKIP_WITHOUT_GPU();
-  const SmcProblem p = fleet(GetParam().first, GetParam().second);
+  const auto [arrivals, departures, warps_per_sm] = GetParam();
+  const SmcProblem p = fleet(arrivals, departures);
   SmcSettings s;
   s.particles = p.n_aircraft() > 32 ? 1024 : 4096;
   s.iterations = 3;
   CpuBackend cpu(0);
-  gpu::CudaBackend gpu_backend;
+  gpu::CudaBackendSettings g;
+  g.evaluate_warps_per_sm = warps_per_sm;
+  gpu::CudaBackend gpu_backend(g);
   ASSERT_TRUE(gpu_backend.status().ok) << gpu_backend.status().reason;
   ASSERT_TRUE(cpu.load(p, s, 3, {}, {}).ok);
   ASSERT_TRUE(gpu_backend.load(p, s, 3, {}, {}).ok);
@@ -155,7 +160,8 @@ TEST_P(GpuWeights, MatchTheCpuForTheSameControlsAndRandomNumbers) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Fleets, GpuWeights, ::testing::Values(std::pair{4, 3}, std::pair{17, 17}));
+INSTANTIATE_TEST_SUITE_P(Fleets, GpuWeights,
+                         ::testing::Values(std::tuple{4, 3, 0}, std::tuple{17, 17, 0}, std::tuple{4, 3, 2}));
 
 double plan_score(const SmcProblem& p, const BestParticle& b, int* failed) {
   std::vector<RolloutAircraft> out(static_cast<std::size_t>(p.n_aircraft()));

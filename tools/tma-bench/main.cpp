@@ -29,6 +29,7 @@ using namespace tma;
 struct Row {
   std::string backend;
   int aircraft = 0, particles = 0, iterations_asked = 0, block = 0;
+  int warps_per_sm = 0;  ///< GPU rows: resident rollout warps per SM asked for (0 = one per particle)
   double median_ms = 0;
   int iterations_done = 0;
   long long rollouts = 0;
@@ -58,7 +59,7 @@ SmcProblem make_problem(const config::ScenarioConfig& sc, const ModelSettings& m
 }
 
 Row measure(RolloutBackend& backend, const std::string& name, const SmcProblem& p, SmcSettings s, int repeats,
-            int block) {
+            int block, int warps_per_sm = 0) {
   std::vector<double> ms;
   SmcResult last;
   run_smc(backend, p, s, 1000, {}, {});  // warm-up: allocation, module load
@@ -78,6 +79,7 @@ Row measure(RolloutBackend& backend, const std::string& name, const SmcProblem& 
   row.particles = s.particles;
   row.iterations_asked = s.iterations;
   row.block = block;
+  row.warps_per_sm = warps_per_sm;
   row.median_ms = ms[ms.size() / 2];
   row.iterations_done = last.iterations_done;
   row.rollouts = last.rollouts;
@@ -88,12 +90,14 @@ Row measure(RolloutBackend& backend, const std::string& name, const SmcProblem& 
 
 void print(const std::vector<Row>& rows, std::ostream& out) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-6s %4s %8s %5s %6s %12s %6s %12s %12s %14s %9s\n", "backend", "N", "L", "J", "block",
-                "ms/update", "iters", "rollouts", "rollouts/s", "acft-steps/s", "GPU/CPU");
+  std::snprintf(line, sizeof line, "%-6s %4s %8s %5s %6s %7s %12s %6s %12s %12s %14s %9s\n", "backend", "N", "L", "J",
+                "block", "warp/SM", "ms/update", "iters", "rollouts", "rollouts/s", "acft-steps/s", "GPU/CPU");
   out << line;
   for (const Row& r : rows) {
-    std::snprintf(line, sizeof line, "%-6s %4d %8d %5d %6d %12.1f %6d %12.4g %12.4g %14.4g %9s\n", r.backend.c_str(),
-                  r.aircraft, r.particles, r.iterations_asked, r.block, r.median_ms, r.iterations_done,
+    std::snprintf(line, sizeof line, "%-6s %4d %8d %5d %6d %7s %12.1f %6d %12.4g %12.4g %14.4g %9s\n", r.backend.c_str(),
+                  r.aircraft, r.particles, r.iterations_asked, r.block,
+                  r.backend == "cpu" ? "-" : (r.warps_per_sm > 0 ? std::to_string(r.warps_per_sm).c_str() : "all"),
+                  r.median_ms, r.iterations_done,
                   static_cast<double>(r.rollouts), r.rollouts_per_s, r.aircraft_steps_per_s,
                   r.ratio > 0 ? (std::to_string(static_cast<long long>(r.ratio + 0.5)) + "x").c_str() : "-");
     out << line;
@@ -101,7 +105,7 @@ void print(const std::vector<Row>& rows, std::ostream& out) {
 }
 
 void write_json(const std::string& path, const std::string& device, const std::vector<Row>& rows,
-                const std::vector<Row>& sweep) {
+                const std::vector<Row>& sweep, const std::vector<Row>& warp_sweep) {
   std::ofstream f(path);
   auto dump = [&](const std::vector<Row>& rs) {
     f << "[\n";
@@ -109,6 +113,7 @@ void write_json(const std::string& path, const std::string& device, const std::v
       const Row& r = rs[i];
       f << "    {\"backend\": \"" << r.backend << "\", \"aircraft\": " << r.aircraft << ", \"particles\": " << r.particles
         << ", \"iterations_asked\": " << r.iterations_asked << ", \"block\": " << r.block
+        << ", \"warps_per_sm\": " << r.warps_per_sm
         << ", \"median_ms\": " << r.median_ms << ", \"iterations_done\": " << r.iterations_done
         << ", \"rollouts\": " << r.rollouts << ", \"rollouts_per_s\": " << r.rollouts_per_s
         << ", \"aircraft_steps_per_s\": " << r.aircraft_steps_per_s << ", \"gpu_over_cpu\": " << r.ratio << "}"
@@ -120,6 +125,8 @@ void write_json(const std::string& path, const std::string& device, const std::v
   dump(rows);
   f << ",\n  \"block_sweep\": ";
   dump(sweep);
+  f << ",\n  \"warps_per_sm_sweep\": ";
+  dump(warp_sweep);
   f << "\n}\n";
 }
 
@@ -133,6 +140,7 @@ int main(int argc, char** argv) {
   std::vector<int> aircraft{1, 5, 10, 20, 40};
   std::vector<int> particles{1024, 10240, 102400};
   std::vector<int> blocks{32, 64, 128, 256, 512, 1024};
+  std::vector<int> warps_per_sm{0, 4, 8, 16, 32};
   int repeats = 3, cpu_iterations = 0, cpu_max_particles = 10240, cpu_max_aircraft = 10, cpu_threads = 0, device = 0;
   bool no_gpu = false, no_cpu = false;
   app.add_option("--scenario", scenario, "bench scenario (first N aircraft)");
@@ -140,6 +148,8 @@ int main(int argc, char** argv) {
   app.add_option("--aircraft", aircraft, "aircraft counts N");
   app.add_option("--particles", particles, "particle counts L");
   app.add_option("--blocks", blocks, "block sizes of the sweep (N = 10, L = 10,240)");
+  app.add_option("--warps-per-sm", warps_per_sm,
+                 "resident rollout warps per SM of the second sweep (N = 10, L = 10,240, block 128; 0 = all)");
   app.add_option("--repeats", repeats, "timed updates per row (median)");
   app.add_option("--cpu-iterations", cpu_iterations, "J_max of the CPU rows (0 = the profile's); fewer keeps it short");
   app.add_option("--cpu-max-particles", cpu_max_particles);
@@ -207,13 +217,30 @@ int main(int argc, char** argv) {
     }
   }
 #endif
+  std::vector<Row> warp_sweep;
+#if defined(TMA_HAVE_CUDA)
+  if (gpu && static_cast<int>(sc.scenario.aircraft.size()) >= 10) {
+    const SmcProblem p = make_problem(sc, sv.model, 10);
+    for (int w : warps_per_sm) {
+      gpu::CudaBackend g(gpu::CudaBackendSettings{device, 128, w});
+      SmcSettings s = sv.smc;
+      s.particles = 10240;
+      s.warm_start = false;
+      warp_sweep.push_back(measure(g, "cuda", p, s, repeats, 128, w));
+    }
+  }
+#endif
   std::cout << "\nMPC update (whole SMC run), median of " << repeats << ":\n";
   print(rows, std::cout);
   if (!sweep.empty()) {
     std::cout << "\nblock-size sweep, N = 10, L = 10,240:\n";
     print(sweep, std::cout);
   }
-  write_json(json, device_name, rows, sweep);
+  if (!warp_sweep.empty()) {
+    std::cout << "\nresident-warps sweep, N = 10, L = 10,240, block 128:\n";
+    print(warp_sweep, std::cout);
+  }
+  write_json(json, device_name, rows, sweep, warp_sweep);
   std::cout << "wrote " << json << "\n";
   return 0;
 }

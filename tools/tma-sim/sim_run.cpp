@@ -31,6 +31,8 @@ std::unique_ptr<RolloutBackend> make_backend(const config::SolverConfig& s, std:
   BackendRequest req;
   req.kind = s.backend;
   req.cuda_device = s.cuda_device;
+  req.cuda_block_size = s.cuda_block_size;
+  req.cuda_warps_per_sm = s.cuda_warps_per_sm;
   req.cpu_threads = s.smc.threads;
   BackendChoice c = tma::make_backend(req);
   if (!c.backend) throw std::runtime_error(c.reason);

@@ -92,6 +92,11 @@ SolverConfig read_solver_config(ConfigNode& node) {
   c.name = node.text("name", c.name);
   c.backend = node.text("backend", c.backend, {"auto", "cpu", "cuda"});
   c.cuda_device = static_cast<int>(node.integer("cuda_device", 0, 0, 63));
+  c.cuda_block_size = static_cast<int>(node.integer("cuda_block_size", c.cuda_block_size, 32, 1024));
+  if (c.cuda_block_size % 32 != 0) {
+    throw ConfigError(node.file(), node.key_path("cuda_block_size"), "must be a multiple of 32 in [32, 1024]");
+  }
+  c.cuda_warps_per_sm = static_cast<int>(node.integer("cuda_warps_per_sm", c.cuda_warps_per_sm, 0, 64));
 
   ConfigNode smc = node.child("smc");
   c.smc.particles = static_cast<int>(smc.integer("particles", c.smc.particles, 2, 1 << 22));
