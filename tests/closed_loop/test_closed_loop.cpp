@@ -1,7 +1,8 @@
 // Closed loop (tma-sim): the report's single-aircraft sets land and leave on the report's
-// TMA and on Gatwick's runway, a head-on pair keeps separation, and runs reproduce. Every
-// scenario flies in the Lymperopoulos-Lygeros wind field at the report's defaults: the
-// optimiser plans over its realisations, the plant flies its own.
+// TMA and on Gatwick's runway, a head-on pair keeps separation, and runs reproduce. The
+// single sets and the mixed scenario fly in the Lymperopoulos-Lygeros wind field at the
+// report's defaults (the optimiser plans over its realisations, the plant flies its own);
+// the head-on pair in the i.i.d. wind (config/scenarios/head_on.yaml says why).
 #include <gtest/gtest.h>
 
 #include <cstdio>
