@@ -11,4 +11,4 @@ command -v ninja > /dev/null && generator=(-G Ninja)
 cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTMA_SANITIZE=ON -DTMA_BUILD_TOOLS=OFF \
   -DTMA_DDS=OFF -DTMA_CUDA=OFF
 cmake --build build-asan -j "$(nproc)" --target test_core test_config
-ctest --test-dir build-asan --output-on-failure -R "^(Atmosphere|Dynamics|FlowField|Envelope|Separation|LandingEnvelope|Resampling|Random|SmcOptimiser|Determinism|DepartureBearing|Fuel|DepartureAltitude|Speed|ArrivalHeading|DescentAngle|Objective|CostTerms|ConfigTest|CommittedConfigs)\\."
+ctest --test-dir build-asan --output-on-failure -R "^(Atmosphere|Dynamics|FlowField|Envelope|Separation|LandingEnvelope|Resampling|Random|SmcOptimiser|Determinism|DepartureBearing|Fuel|DepartureAltitude|Speed|ArrivalHeading|DescentAngle|Objective|CostTerms|ConfigTest|CommittedConfigs|Rollout|PlantRelease)\\."
