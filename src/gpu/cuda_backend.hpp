@@ -13,7 +13,7 @@ namespace tma::gpu {
 
 struct CudaBackendSettings {
   int device = 0;             ///< CUDA device ordinal (nothing assumes only one GPU)
-  int evaluate_block_size = 256;  ///< threads per block of the rollout kernel (a multiple of 32)
+  int evaluate_block_size = 128;  ///< threads per block of the rollout kernel (a multiple of 32; 128 measured best on an H100)
   /// Rollout warps resident per multiprocessor; 0: one warp per particle, as many as the
   /// hardware holds. Each thread keeps its sample's aircraft in local memory, so fewer warps
   /// per SM keep more of it in L1 (tma-bench sweeps it).

@@ -6,6 +6,9 @@ if(TMA_HAVE_CUDA)
   target_compile_options(tma_model_probe PRIVATE
     $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -Werror=all-warnings -Xcompiler=-Wall,-Wextra,-Werror>
     $<$<COMPILE_LANGUAGE:CXX>:${TMA_WARNINGS}>)
+  if(TMA_CUDA_FAST_MATH)  # probe the model functions as the backend compiles them
+    target_compile_options(tma_model_probe PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--use_fast_math>)
+  endif()
   target_link_libraries(tma_model_probe PUBLIC tma_core CUDA::cudart_static)
   tma_add_test(test_gpu SOURCES test_gpu_equivalence.cpp LIBS tma_backends tma_model_probe)
 endif()

@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
 #if defined(TMA_HAVE_CUDA)
   std::string why;
   if (!no_gpu && gpu::cuda_device_available(device, why)) {
-    gpu = std::make_unique<gpu::CudaBackend>(gpu::CudaBackendSettings{device, 256});
+    gpu = std::make_unique<gpu::CudaBackend>(gpu::CudaBackendSettings{device, 128});
     device_name = gpu::cuda_device_description(device);
   } else if (!no_gpu) {
     std::cout << "no GPU: " << why << "\n";
@@ -198,7 +198,7 @@ int main(int argc, char** argv) {
         print({rows.back()}, std::cerr);
       }
       if (gpu) {
-        rows.push_back(measure(*gpu, "cuda", p, s, repeats, 256));
+        rows.push_back(measure(*gpu, "cuda", p, s, repeats, 128));
         if (cpu_rate > 0) rows.back().ratio = rows.back().aircraft_steps_per_s / cpu_rate;
         print({rows.back()}, std::cerr);
       }
