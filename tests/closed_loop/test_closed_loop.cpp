@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <ostream>
 #include <string>
 
 #include "sim_run.hpp"
@@ -28,44 +29,39 @@ SimResult run(const std::string& scenario, std::optional<std::uint64_t> seed = s
   return simulate(o, nullptr);
 }
 
-void expect_all_landed(const SimResult& r) {
+/// One of the report's single-aircraft sets (12 aircraft flown one at a time).
+struct SingleSet {
+  const char* name;
+  const char* scenario;
+  Role role;
+};
+
+void PrintTo(const SingleSet& s, std::ostream* os) { *os << s.scenario; }
+
+class SingleAircraftSets : public ::testing::TestWithParam<SingleSet> {};
+
+// Arrivals land; departures leave the TMA within 25 degrees of their bearing; none leaves
+// the flight envelope.
+TEST_P(SingleAircraftSets, EveryAircraftLandsOrLeavesOnItsBearing) {
+  const SingleSet& set = GetParam();
+  const SimResult r = run(set.scenario);
+  ASSERT_EQ(r.aircraft.size(), 12u);
   for (const AircraftResult& a : r.aircraft) {
-    EXPECT_EQ(a.outcome, Outcome::Landed) << a.id << " " << outcome_name(a.outcome) << " " << a.failure;
+    const Outcome wanted = set.role == Role::Arrival ? Outcome::Landed : Outcome::Exited;
+    EXPECT_EQ(a.outcome, wanted) << a.id << " " << outcome_name(a.outcome) << " " << a.failure;
+    if (set.role == Role::Departure) {
+      EXPECT_LE(a.final_bearing_error_deg, 25.0) << a.id;
+    }
     EXPECT_EQ(a.envelope_violations, 0) << a.id;
   }
 }
 
-void expect_all_exited_on_bearing(const SimResult& r) {
-  for (const AircraftResult& a : r.aircraft) {
-    EXPECT_EQ(a.outcome, Outcome::Exited) << a.id << " " << outcome_name(a.outcome) << " " << a.failure;
-    EXPECT_LE(a.final_bearing_error_deg, 25.0) << a.id;
-    EXPECT_EQ(a.envelope_violations, 0) << a.id;
-  }
-}
-
-TEST(ClosedLoop, ReportArrivalsAllLand) {
-  const SimResult r = run("report_arrivals.yaml");
-  ASSERT_EQ(r.aircraft.size(), 12u);
-  expect_all_landed(r);
-}
-
-TEST(ClosedLoop, GatwickArrivalsAllLand) {
-  const SimResult r = run("egkk_arrivals.yaml");
-  ASSERT_EQ(r.aircraft.size(), 12u);
-  expect_all_landed(r);
-}
-
-TEST(ClosedLoop, ReportDeparturesLeaveOnTheirBearing) {
-  const SimResult r = run("report_departures.yaml");
-  ASSERT_EQ(r.aircraft.size(), 12u);
-  expect_all_exited_on_bearing(r);
-}
-
-TEST(ClosedLoop, GatwickDeparturesLeaveOnTheirBearing) {
-  const SimResult r = run("egkk_departures.yaml");
-  ASSERT_EQ(r.aircraft.size(), 12u);
-  expect_all_exited_on_bearing(r);
-}
+INSTANTIATE_TEST_SUITE_P(ClosedLoop, SingleAircraftSets,
+                         ::testing::Values(SingleSet{"ReportArrivals", "report_arrivals.yaml", Role::Arrival},
+                                           SingleSet{"GatwickArrivals", "egkk_arrivals.yaml", Role::Arrival},
+                                           SingleSet{"ReportDepartures", "report_departures.yaml", Role::Departure},
+                                           SingleSet{"GatwickDepartures", "egkk_departures.yaml", Role::Departure}),
+                         [](const ::testing::TestParamInfo<SingleSet>& p) { return std::string(p.param.name); });
 
 TEST(ClosedLoop, HeadOnPairKeepsSeparation) {
   const SimResult r = run("head_on.yaml");
