@@ -4,7 +4,7 @@ name: tma-advisord
 airport: ../airports/report_tma.yaml
 solver: ../solver/cpu.yaml
 # The prediction model's wind: the same model the mixed scenario's plant flies in.
-wind: {kind: iid, iid_sigma_mps: 2.0}
+wind: {kind: correlated}  # Lymperopoulos-Lygeros field, report defaults (SPEC E9)
 openap_dir: ""            # empty: the built-in A320; other types get an A320 surrogate
 clock:
   mode: realtime          # realtime | lockstep (updates on the source's frames, reproducible)

@@ -25,9 +25,9 @@ inline std::string log_path(const std::string& name) { return ::testing::TempDir
 
 /// tma-advisord on the test config (config/service/test/advisord.yaml) and `domain`.
 inline std::unique_ptr<ChildProcess> start_advisord(int domain, const std::string& log,
-                                                     std::vector<std::string> extra = {}) {
-  std::vector<std::string> args{TMA_ADVISORD_EXE, source_path("config/service/test/advisord.yaml"), "--domain",
-                                std::to_string(domain), "--threads", "2"};
+                                                     std::vector<std::string> extra = {},
+                                                     const std::string& config = source_path("config/service/test/advisord.yaml")) {
+  std::vector<std::string> args{TMA_ADVISORD_EXE, config, "--domain", std::to_string(domain), "--threads", "2"};
   args.insert(args.end(), extra.begin(), extra.end());
   return std::make_unique<ChildProcess>(args, log_path(log));
 }

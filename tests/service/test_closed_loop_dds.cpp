@@ -34,10 +34,14 @@ struct LockstepRun {
   SimResult sim;
 };
 
+/// `service` must predict with the scenario's wind model (the service reads it from its own
+/// config, tma-sim from the scenario).
 LockstepRun run_lockstep(int domain, const std::string& scenario, const std::string& solver,
-                         std::chrono::seconds limit) {
+                         std::chrono::seconds limit,
+                         const std::string& service = source_path("config/service/test/advisord.yaml")) {
   LockstepRun r;
-  auto advisord = start_advisord(domain, "lockstep_advisord", {"--lockstep", "--quiet", "--solver", solver});
+  auto advisord =
+      start_advisord(domain, "lockstep_advisord", {"--lockstep", "--quiet", "--solver", solver}, service);
   auto plant = start_plant(domain, scenario, "lockstep_plant", {"--lockstep", "--quiet", "--solver", solver});
   const std::optional<int> plant_rc = plant->wait_for_exit(limit);
   r.plant_output = plant->output();
@@ -62,12 +66,14 @@ LockstepRun run_lockstep(int domain, const std::string& scenario, const std::str
   return r;
 }
 
-// The acceptance on the whole mixed scenario: about 3 minutes on 2 cores (two runs of
-// 242 updates, measured 185 s), so not in the default suite; run it with
+// The acceptance on the whole mixed scenario, with the Quick start's service config
+// (the correlated wind, as the scenario): about 3 minutes on 2 cores (two runs of about 240
+// updates), so not in the default suite; run it with
 // --gtest_also_run_disabled_tests --gtest_filter='*WholeMixed*'.
 TEST(ClosedLoopDds, DISABLED_LockstepReproducesTmaSimOnTheWholeMixedScenario) {
   const LockstepRun r = run_lockstep(126, source_path("config/scenarios/mixed.yaml"),
-                                     source_path("config/solver/test.yaml"), 1800s);
+                                     source_path("config/solver/test.yaml"), 1800s,
+                                     source_path("config/service/advisord.yaml"));
   EXPECT_EQ(r.dds_digest, r.sim_digest) << r.plant_output;
   EXPECT_EQ(r.sim.landed, 10);
   EXPECT_EQ(r.sim.exited, 10);
