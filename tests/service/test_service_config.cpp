@@ -19,7 +19,7 @@ TEST(ServiceConfig, TheShippedConfigLoads) {
   EXPECT_DOUBLE_EQ(c.interval_s(), 10.0);
   EXPECT_FLOAT_EQ(c.solver.model.tma_radius_m, 30000.0f);
   EXPECT_EQ(c.solver.name, "cpu");
-  EXPECT_EQ(c.wind.kind, WindKind::IidGaussian);
+  EXPECT_EQ(c.wind.kind, WindKind::Correlated);  // as config/scenarios/mixed.yaml
   EXPECT_EQ(c.dds.qos_file, source("config/service/qos.xml"));
   EXPECT_EQ(c.dds.topics.advisories, "tma/advisories");
   EXPECT_DOUBLE_EQ(c.picture.stale_after_s, 20.0);
