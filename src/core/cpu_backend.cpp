@@ -71,18 +71,21 @@ BackendStatus CpuBackend::evaluate(int iteration, int samples) {
   pool_.parallel_for(particles, [&](int begin, int end) {
     RolloutAircraft out[kMaxAircraft];
     std::vector<ControlTrig> trig(stride());
+    std::vector<AirTrackStep> tracks(stride());
     for (int l = begin; l < end; ++l) {
       double* lw = &log_w_[static_cast<std::size_t>(l) * static_cast<std::size_t>(n_)];
       double* held = &survival_[static_cast<std::size_t>(l) * static_cast<std::size_t>(n_)];
       std::fill(lw, lw + n_, 0.0);
       std::fill(held, held + n_, 0.0);
       const Control* c = &controls_[static_cast<std::size_t>(l) * stride()];
-      for (std::size_t k = 0; k < stride(); ++k) trig[k] = control_trig(c[k]);  // shared by the samples
+      // Shared by the samples: the controls' trigonometry and each aircraft's wind-free track.
+      for (std::size_t k = 0; k < stride(); ++k) trig[k] = control_trig(c[k]);
+      for (int i = 0; i < n_; ++i) air_track(view_, i, c, trig.data(), &tracks[static_cast<std::size_t>(i) * h_]);
       for (int s = 0; s < samples; ++s) {
         RngStream rng(settings_.seed, RngPurpose::Disturbance, update_,
                       static_cast<std::uint32_t>(iteration), static_cast<std::uint32_t>(l),
                       static_cast<std::uint32_t>(s));
-        rollout_sample(view_, c, &rng, out, RolloutRecord{}, trig.data());
+        rollout_sample(view_, c, &rng, out, RolloutRecord{}, trig.data(), tracks.data());
         for (int i = 0; i < n_; ++i) {
           held[i] += out[i].feasible_steps;
           if (out[i].violations != 0) lw[i] = kNegInf;

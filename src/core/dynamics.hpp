@@ -33,13 +33,28 @@ struct StepResult {
   real fuel_kg;  ///< burned during the step
 };
 
-/// Advances one aircraft by dt under control c and wind w (report eq. hor):
-///   x += dt (v cos chi cos gamma + u),  y += dt (v sin chi cos gamma + w_y),
+/// The part of a step the wind does not touch. The wind moves an aircraft over the ground
+/// and nothing else: height, airspeed, heading and mass, and with them thrust, drag and fuel
+/// flow, follow from the state's own (z, v, chi, m), the control and the aerodynamic
+/// configuration. So every disturbance sample of a particle that flies in the same
+/// configuration computes the same AirStep, and a backend may compute it once for all of
+/// them (the GPU's rollout does, cuda_backend.cu).
+struct AirStep {
+  real z_m;            ///< next height
+  real tas_mps;        ///< next true airspeed
+  real chi_rad;        ///< next heading
+  real mass_kg;        ///< next mass
+  real air_east_mps;   ///< v cos(chi) cos(gamma): the east ground speed in calm air
+  real air_north_mps;  ///< v sin(chi) cos(gamma)
+  real thrust_n;
+  real fuel_kg;        ///< burned during the step
+};
+
+/// The wind-free part of one step (report eq. hor):
 ///   z += dt v sin gamma,  v += dt ((T - D)/m - g sin gamma),
 ///   chi += dt L sin(phi) / (m v) = dt g tan(phi) cos(gamma) / v,  m -= dt FF(T).
-TMA_HD inline StepResult step_dynamics(const PerformanceParams& p, AeroConfig cfg,
-                                       const AircraftState& s, const Control& c, const ControlTrig& trig,
-                                       Wind w, real dt_s) {
+TMA_HD inline AirStep step_air(const PerformanceParams& p, AeroConfig cfg, const AircraftState& s, const Control& c,
+                               const ControlTrig& trig, real dt_s) {
   const Air air = isa_air(s.z_m);
   const ThrustLimits lim = thrust_limits(p, s.tas_mps, s.z_m, air);
   const real thrust = thrust_from_throttle(lim, c.throttle);
@@ -48,16 +63,39 @@ TMA_HD inline StepResult step_dynamics(const PerformanceParams& p, AeroConfig cf
   const real sin_g = trig.sin_climb;
   const real v = s.tas_mps > 1.0f ? s.tas_mps : 1.0f;
   const real fuel = dt_s * fuel_flow_kgps(p, thrust);
+  AirStep a;
+  a.z_m = s.z_m + dt_s * s.tas_mps * sin_g;
+  a.tas_mps = s.tas_mps + dt_s * ((thrust - drag) / s.mass_kg - kG0 * sin_g);
+  a.chi_rad = wrap_pi(s.chi_rad + dt_s * kG0 * trig.tan_bank * cos_g / v);
+  a.mass_kg = s.mass_kg - fuel;
+  a.air_east_mps = s.tas_mps * std::cos(s.chi_rad) * cos_g;
+  a.air_north_mps = s.tas_mps * std::sin(s.chi_rad) * cos_g;
+  a.thrust_n = thrust;
+  a.fuel_kg = fuel;
+  return a;
+}
+
+/// Completes a step with the wind w: x += dt (v cos chi cos gamma + u),
+/// y += dt (v sin chi cos gamma + w_y) (report eq. hor).
+TMA_HD inline StepResult step_with_wind(const AircraftState& s, const AirStep& a, Wind w, real dt_s) {
   StepResult r;
-  r.next.x_m = s.x_m + dt_s * (s.tas_mps * std::cos(s.chi_rad) * cos_g + w.u_mps);
-  r.next.y_m = s.y_m + dt_s * (s.tas_mps * std::sin(s.chi_rad) * cos_g + w.v_mps);
-  r.next.z_m = s.z_m + dt_s * s.tas_mps * sin_g;
-  r.next.tas_mps = s.tas_mps + dt_s * ((thrust - drag) / s.mass_kg - kG0 * sin_g);
-  r.next.chi_rad = wrap_pi(s.chi_rad + dt_s * kG0 * trig.tan_bank * cos_g / v);
-  r.next.mass_kg = s.mass_kg - fuel;
-  r.thrust_n = thrust;
-  r.fuel_kg = fuel;
+  r.next.x_m = s.x_m + dt_s * (a.air_east_mps + w.u_mps);
+  r.next.y_m = s.y_m + dt_s * (a.air_north_mps + w.v_mps);
+  r.next.z_m = a.z_m;
+  r.next.tas_mps = a.tas_mps;
+  r.next.chi_rad = a.chi_rad;
+  r.next.mass_kg = a.mass_kg;
+  r.thrust_n = a.thrust_n;
+  r.fuel_kg = a.fuel_kg;
   return r;
+}
+
+/// Advances one aircraft by dt under control c and wind w (report eq. hor), thrust from
+/// throttle (SPEC C6), coordinated-turn lift (SPEC C3) and OpenAP fuel flow.
+TMA_HD inline StepResult step_dynamics(const PerformanceParams& p, AeroConfig cfg,
+                                       const AircraftState& s, const Control& c, const ControlTrig& trig,
+                                       Wind w, real dt_s) {
+  return step_with_wind(s, step_air(p, cfg, s, c, trig, dt_s), w, dt_s);
 }
 
 TMA_HD inline StepResult step_dynamics(const PerformanceParams& p, AeroConfig cfg,

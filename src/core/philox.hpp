@@ -45,6 +45,19 @@ enum class RngPurpose : std::uint32_t {
   PlantDisturbance = 5,
 };
 
+/// Uniform in the open interval (0, 1) from the top 24 of 32 random bits.
+TMA_HD inline real uniform_from_bits(std::uint32_t bits) {
+  return (static_cast<real>(bits >> 8) + 0.5f) * (1.0f / 16777216.0f);
+}
+
+/// Box-Muller: two independent standard normals from two uniforms in (0, 1).
+TMA_HD inline void box_muller(real u1, real u2, real& first, real& second) {
+  const real r = std::sqrt(-2.0f * std::log(u1));
+  const real a = kTwoPi * u2;
+  first = r * std::cos(a);
+  second = r * std::sin(a);
+}
+
 /// A stream keyed by (seed, purpose, update, iteration, particle, sample). Draws come in
 /// blocks of four; the block index is the stream's own counter.
 class RngStream {
@@ -64,9 +77,7 @@ class RngStream {
   }
 
   /// Uniform in the open interval (0, 1), 24 bits.
-  TMA_HD real uniform() {
-    return (static_cast<real>(next_u32() >> 8) + 0.5f) * (1.0f / 16777216.0f);
-  }
+  TMA_HD real uniform() { return uniform_from_bits(next_u32()); }
 
   /// Standard normal by Box-Muller; the second value of each pair is kept for the next call.
   TMA_HD real normal() {
@@ -76,11 +87,21 @@ class RngStream {
     }
     const real u1 = uniform();
     const real u2 = uniform();
-    const real r = std::sqrt(-2.0f * std::log(u1));
-    const real a = kTwoPi * u2;
-    spare_ = r * std::sin(a);
+    real first;
+    box_muller(u1, u2, first, spare_);
     has_spare_ = true;
-    return r * std::cos(a);
+    return first;
+  }
+
+  /// Pair p (0-based) of the values normal() returns on a fresh stream that draws nothing
+  /// else (values 2p and 2p + 1), computed directly from the counter: pair p takes words
+  /// 2 (p % 2) and 2 (p % 2) + 1 of block p / 2. The GPU's lanes share one realisation this
+  /// way, each drawing its own part of the sequence, with the very numbers the CPU draws in
+  /// turn.
+  TMA_HD void normal_pair_at(std::uint32_t pair, real& first, real& second) const {
+    const Philox4x32 b = philox4x32_10(Philox4x32{{pair / 2, base_[0], base_[1], base_[2]}}, k0_, k1_);
+    const int w = 2 * static_cast<int>(pair % 2);
+    box_muller(uniform_from_bits(b.v[w]), uniform_from_bits(b.v[w + 1]), first, second);
   }
 
  private:

@@ -50,6 +50,32 @@ TMA_HD inline void note_violations(RolloutAircraft& out, unsigned bits, int k) {
 /// or checked against others; its weight is zero anyway.
 TMA_HD inline bool has_left_envelope(const RolloutAircraft& out) { return (out.violations & kViolUnary) != 0; }
 
+/// The outcome before the first step: nothing failed, every step held.
+TMA_HD inline RolloutAircraft fresh_rollout_aircraft(int horizon) { return RolloutAircraft{0.0f, 0u, 0, horizon}; }
+
+/// Whether an aircraft takes part in this step's separation checks: still flying (not
+/// landed at an earlier step) and inside its envelope.
+TMA_HD inline bool checks_separation(bool landed_before, const RolloutAircraft& out) {
+  return !landed_before && !has_left_envelope(out);
+}
+
+/// Step k of a particle's wind-free track for one aircraft: the AirStep (dynamics.hpp) and
+/// the configuration it was computed in.
+struct AirTrackStep {
+  AirStep air;
+  AeroConfig config;
+};
+
+/// A sample's use of its particle's track (air_track): `steps` holds one AirTrackStep per
+/// predicted step. The sample follows the track while its own (z, v, chi, m) is the
+/// track's, i.e. every earlier step took the track's AirStep, and its configuration at this
+/// step is the one the track assumed; from the first step where it is not, it computes its
+/// own AirSteps for good.
+struct TrackFollower {
+  const AirTrackStep* steps = nullptr;
+  bool following = true;
+};
+
 /// Optional outputs for the chosen plan (nullptr when not wanted).
 struct RolloutRecord {
   AircraftState* trajectory = nullptr;  ///< [n_aircraft * H], state after each step
@@ -80,13 +106,15 @@ TMA_HD inline bool accumulate_step_terms(const ProblemView& pv, const AircraftTa
 }
 
 /// The body of the aircraft loop: predicted step k (0-based) of aircraft i, at time t_s,
-/// under the realisation `ws` (nullptr: the nominal wind). `trig` holds control_trig of
-/// each control, laid out as `controls` (nullptr: computed here). Both backends call it
-/// through rollout_sample.
+/// under the realisation whose node values are wind_u / wind_v (nullptr: the nominal wind;
+/// wind_at_nodes). `trig` holds control_trig of each control, laid out as `controls`
+/// (nullptr: computed here). With a `track`, the wind-free part of the step is taken from
+/// it while the sample follows it (TrackFollower). The CPU calls it through rollout_sample
+/// without a track; the GPU's rollout kernel calls it for one thread's aircraft with one.
 TMA_HD inline void rollout_aircraft_step(const ProblemView& pv, int i, int k, const Control* controls,
-                                         const ControlTrig* trig, const WindState* ws, real t_s,
-                                         bool landed_before, AircraftState& s, TermSums& sums,
-                                         RolloutAircraft& out) {
+                                         const ControlTrig* trig, const real* wind_u, const real* wind_v,
+                                         real t_s, bool landed_before, AircraftState& s, TermSums& sums,
+                                         RolloutAircraft& out, TrackFollower* track = nullptr) {
   const AircraftTask& t = pv.tasks[i];
   if (landed_before) {  // report 3.10: a landed arrival scores 1 for the rest
     sums.a += 1.0f;
@@ -99,10 +127,16 @@ TMA_HD inline void rollout_aircraft_step(const ProblemView& pv, int i, int k, co
   const int at = i * pv.model.horizon + k;
   const Control c = controls[at];
   const ControlTrig ct = trig != nullptr ? trig[at] : control_trig(c);
-  const Wind w = ws != nullptr ? wind_at(pv.wind, *ws, s.x_m, s.y_m, s.z_m, t_s)
-                               : wind_nominal_at(pv.wind.nominal, s.z_m, t_s);
+  const Wind w = wind_at_nodes(pv.wind, wind_u, wind_v, s.x_m, s.y_m, s.z_m, t_s);
   const AeroConfig cfg = aero_config_for(pv.model.approach, t.role, pv.arrival_runway, s);
-  const StepResult r = step_dynamics(perf, cfg, s, c, ct, w, pv.model.dt_s);
+  AirStep air;
+  if (track != nullptr && track->following && track->steps[k].config == cfg) {
+    air = track->steps[k].air;
+  } else {
+    air = step_air(perf, cfg, s, c, ct, pv.model.dt_s);
+    if (track != nullptr) track->following = false;
+  }
+  const StepResult r = step_with_wind(s, air, w, pv.model.dt_s);
   s = r.next;
   sums.burn_kg += r.fuel_kg;
   note_violations(out, check_control_envelope(pv.model.envelope, c) | check_state_envelope(pv.model.envelope, s, perf.oew_kg),
@@ -119,45 +153,67 @@ TMA_HD inline CostBreakdown rollout_aircraft_costs(const ProblemView& pv, int i,
                                  : departure_objective(pv.model.departure_weights, sums, pv.model.horizon, fuel_term);
 }
 
+/// The wind-free track of aircraft i under `controls` (trig as for rollout_aircraft_step):
+/// its AirSteps along the nominal-wind trajectory, each in the configuration the nominal
+/// trajectory flies at that step. A sample of the particle follows it as long as its own
+/// configuration agrees (only an arrival near the runway and slow can differ), so it is
+/// computed once per particle and aircraft instead of once per sample. The track runs on
+/// past a failed constraint: a sample that follows it fails at the same step and stops.
+TMA_HD inline void air_track(const ProblemView& pv, int i, const Control* controls, const ControlTrig* trig,
+                             AirTrackStep* steps) {
+  const AircraftTask& t = pv.tasks[i];
+  const PerformanceParams& perf = pv.perf[t.perf_index];
+  const real dt = pv.model.dt_s;
+  AircraftState s = t.initial;
+  for (int k = 0; k < pv.model.horizon; ++k) {
+    const int at = i * pv.model.horizon + k;
+    const ControlTrig ct = trig != nullptr ? trig[at] : control_trig(controls[at]);
+    const real t_s = pv.start_time_s + static_cast<real>(k) * dt;
+    const Wind w = wind_nominal_at(pv.wind.nominal, s.z_m, t_s);
+    steps[k].config = aero_config_for(pv.model.approach, t.role, pv.arrival_runway, s);
+    steps[k].air = step_air(perf, steps[k].config, s, controls[at], ct, dt);
+    s = step_with_wind(s, steps[k].air, w, dt).next;
+  }
+}
+
 /// Runs one sample. `controls` holds n_aircraft * H controls, aircraft-major, and `trig`
-/// their control_trig in the same layout (nullptr: computed per step). `rng` drives the
+/// their control_trig in the same layout (nullptr: computed per step); `tracks` likewise
+/// each aircraft's air_track (nullptr: every step computed here). `rng` drives the
 /// disturbance; pass nullptr for the nominal (forecast-only) trajectory.
 TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls, RngStream* rng,
                                   RolloutAircraft* out, RolloutRecord record = RolloutRecord{},
-                                  const ControlTrig* trig = nullptr) {
+                                  const ControlTrig* trig = nullptr, const AirTrackStep* tracks = nullptr) {
   const int n = pv.n_aircraft;
   const int h = pv.model.horizon;
   const real dt = pv.model.dt_s;
   AircraftState s[kMaxAircraft];
   TermSums sums[kMaxAircraft];
   bool landed_before[kMaxAircraft];
+  TrackFollower follow[kMaxAircraft];
   for (int i = 0; i < n; ++i) {
+    follow[i].steps = tracks != nullptr ? tracks + i * h : nullptr;
     s[i] = pv.tasks[i].initial;
     sums[i] = TermSums{};
     landed_before[i] = false;
-    out[i].violations = 0;
-    out[i].landed_step = 0;
-    out[i].feasible_steps = h;
+    out[i] = fresh_rollout_aircraft(h);
   }
   WindState ws;
   for (int k = 0; k < h; ++k) {
-    if (rng != nullptr) {
-      if (k == 0) wind_begin(pv.wind, *rng, ws);
-      else wind_advance(pv.wind, *rng, ws);
-    }
+    if (rng != nullptr) wind_step(pv.wind, k == 0, *rng, ws);
     const real t_s = pv.start_time_s + static_cast<real>(k) * dt;  // start of predicted step k+1
     for (int i = 0; i < n; ++i) {
-      rollout_aircraft_step(pv, i, k, controls, trig, rng != nullptr ? &ws : nullptr, t_s, landed_before[i], s[i],
-                            sums[i], out[i]);
+      rollout_aircraft_step(pv, i, k, controls, trig, rng != nullptr ? ws.u_mps : nullptr,
+                            rng != nullptr ? ws.v_mps : nullptr, t_s, landed_before[i], s[i], sums[i], out[i],
+                            tracks != nullptr ? &follow[i] : nullptr);
       if (record.trajectory != nullptr && !landed_before[i]) record.trajectory[i * h + k] = s[i];
     }
     // Binary constraints among aircraft still flying at this step (report eq. avoidance):
     // a loss zeroes both aircraft's weights.
     const SeparationMinima planning = planning_minima(pv.model.separation);
     for (int i = 0; i < n; ++i) {
-      if (landed_before[i] || has_left_envelope(out[i])) continue;
+      if (!checks_separation(landed_before[i], out[i])) continue;
       for (int j = i + 1; j < n; ++j) {
-        if (landed_before[j] || has_left_envelope(out[j])) continue;
+        if (!checks_separation(landed_before[j], out[j])) continue;
         if (!separated(planning, s[i], s[j])) {
           note_violations(out[i], kViolSeparation, k);
           note_violations(out[j], kViolSeparation, k);

@@ -20,62 +20,80 @@
 
 namespace tma {
 
-/// w <- a w + L v with v fresh standard normals and L lower triangular, row-major, n x n:
-/// one component's update of the report's linear Gaussian model. The normals are drawn
-/// first, in node order, so the draw sequence does not depend on L.
-TMA_HD inline void wind_ar1_update(const real* l, int n, real a, RngStream& rng, real* w) {
-  real v[kMaxWindPoints];
-  for (int j = 0; j < n; ++j) v[j] = rng.normal();
-  for (int i = 0; i < n; ++i) {
-    const real* row = l + i * n;
-    real acc = a * w[i];
-    for (int j = 0; j <= i; ++j) acc += row[j] * v[j];
-    w[i] = acc;
+/// Standard normals one step of the realisation draws, in the order they are drawn:
+/// Correlated: v_X(k) for every node, then v_Y(k); IidGaussian: one for u, one for v.
+TMA_HD inline int wind_normals_per_step(const WindModel& m) {
+  if (m.kind == WindKind::Correlated) return 2 * wind_grid_size(m.grid);
+  return m.kind == WindKind::IidGaussian ? 2 : 0;
+}
+
+/// Rows of a realisation: the node values it updates each step, u of every node then v
+/// (IidGaussian: node 0 only). Row r pairs with WindState u_mps[r] (r < nodes) or
+/// v_mps[r - nodes].
+TMA_HD inline int wind_rows(const WindModel& m) { return wind_normals_per_step(m); }
+
+/// New value of row r from its current value and this step's normals (wind_normals_per_step
+/// of them, in draw order). Correlated: one row of W(0) = Q-hat v(0) on the first step and
+/// of W(k+1) = a W(k) + Q v(k+1) after, Q lower triangular (row-major, n x n), u and v
+/// independent; IidGaussian: a fresh independent draw. Each row reads only its own current
+/// value, so the rows of a step can be updated in any order or in parallel.
+TMA_HD inline real wind_row_value(const WindModel& m, bool first_step, int r, const real* normals,
+                                  real current) {
+  if (m.kind == WindKind::IidGaussian) return m.iid_sigma_mps * normals[r];
+  const int n = wind_grid_size(m.grid);
+  const int component = r < n ? 0 : 1;  // r < 2n; a compare, not an integer division
+  const int node = r - component * n;
+  const real* row = (first_step ? m.q0 : m.q) + node * n;
+  const real* v = normals + component * n;
+  real acc = first_step ? 0.0f : m.a * current;
+  for (int j = 0; j <= node; ++j) acc += row[j] * v[j];
+  return acc;
+}
+
+/// One step of the realisation: draws the step's normals from the caller's stream in order,
+/// then updates every row.
+TMA_HD inline void wind_step(const WindModel& m, bool first_step, RngStream& rng, WindState& s) {
+  real normals[2 * kMaxWindPoints];
+  const int count = wind_normals_per_step(m);
+  for (int j = 0; j < count; ++j) normals[j] = rng.normal();
+  const int nodes = count / 2;
+  for (int r = 0; r < count; ++r) {
+    real& value = r < nodes ? s.u_mps[r] : s.v_mps[r - nodes];
+    value = wind_row_value(m, first_step, r, normals, value);
   }
 }
 
 /// Draws the error of the first step. Correlated: W_X(0) = Q-hat v_X(0), W_Y(0) = Q-hat
 /// v_Y(0), the stationary distribution N(0, R), u and v independent.
-TMA_HD inline void wind_begin(const WindModel& m, RngStream& rng, WindState& s) {
-  if (m.kind == WindKind::IidGaussian) {
-    s.u_mps[0] = m.iid_sigma_mps * rng.normal();
-    s.v_mps[0] = m.iid_sigma_mps * rng.normal();
-  } else if (m.kind == WindKind::Correlated) {
-    const int n = wind_grid_size(m.grid);
-    for (int i = 0; i < n; ++i) s.u_mps[i] = s.v_mps[i] = 0.0f;
-    wind_ar1_update(m.q0, n, 0.0f, rng, s.u_mps);
-    wind_ar1_update(m.q0, n, 0.0f, rng, s.v_mps);
-  }
-}
+TMA_HD inline void wind_begin(const WindModel& m, RngStream& rng, WindState& s) { wind_step(m, true, rng, s); }
 
 /// Moves the realisation on by one step dt. Correlated: W(k+1) = a W(k) + Q v(k+1), which
 /// keeps N(0, R) and gives the lag-one correlation a = exp(-dt / G_t). IidGaussian: a fresh
 /// independent draw.
-TMA_HD inline void wind_advance(const WindModel& m, RngStream& rng, WindState& s) {
-  if (m.kind == WindKind::IidGaussian) {
-    wind_begin(m, rng, s);
-  } else if (m.kind == WindKind::Correlated) {
-    const int n = wind_grid_size(m.grid);
-    wind_ar1_update(m.q, n, m.a, rng, s.u_mps);
-    wind_ar1_update(m.q, n, m.a, rng, s.v_mps);
-  }
-}
+TMA_HD inline void wind_advance(const WindModel& m, RngStream& rng, WindState& s) { wind_step(m, false, rng, s); }
 
-/// Wind at a position during the current step: nominal at (z, t) plus the realisation's
+/// Wind at a position during the current step from the realisation's node values (u and
+/// v of each node; nullptr: none, the nominal wind alone): nominal at (z, t) plus the
 /// error (uniform for IidGaussian, tri-linear from the grid for Correlated). With
 /// WindKind::None it is exactly the nominal wind.
-TMA_HD inline Wind wind_at(const WindModel& m, const WindState& s, real x_m, real y_m, real z_m,
-                           real t_s) {
+TMA_HD inline Wind wind_at_nodes(const WindModel& m, const real* u_mps, const real* v_mps, real x_m, real y_m,
+                                 real z_m, real t_s) {
   Wind w = wind_nominal_at(m.nominal, z_m, t_s);
+  if (u_mps == nullptr) return w;
   if (m.kind == WindKind::IidGaussian) {
-    w.u_mps += s.u_mps[0];
-    w.v_mps += s.v_mps[0];
+    w.u_mps += u_mps[0];
+    w.v_mps += v_mps[0];
   } else if (m.kind == WindKind::Correlated) {
-    const Wind e = wind_grid_interpolate(m.grid, s.u_mps, s.v_mps, x_m, y_m, z_m);
+    const Wind e = wind_grid_interpolate(m.grid, u_mps, v_mps, x_m, y_m, z_m);
     w.u_mps += e.u_mps;
     w.v_mps += e.v_mps;
   }
   return w;
+}
+
+/// Wind at a position during the current step of realisation s.
+TMA_HD inline Wind wind_at(const WindModel& m, const WindState& s, real x_m, real y_m, real z_m, real t_s) {
+  return wind_at_nodes(m, s.u_mps, s.v_mps, x_m, y_m, z_m, t_s);
 }
 
 } // namespace tma

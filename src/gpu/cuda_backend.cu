@@ -12,15 +12,14 @@
 #include "core/rollout.hpp"
 #include "core/smc_kernels.hpp"
 #include "cuda_check.hpp"
+#include "rollout_kernel.cuh"
 
 namespace tma::gpu {
 
 namespace {
 
-constexpr int kWarp = 32;
+constexpr int kWarp = kWarpLanes;
 constexpr int kScanThreads = 1024;
-/// Floor of J_T before the log, as on the CPU.
-constexpr double kMinScore = 1e-30;
 
 /// A typed device array that frees itself.
 template <class T>
@@ -87,51 +86,15 @@ __global__ void control_trig_kernel(const Control* controls, std::size_t count, 
   if (at < count) trig[at] = control_trig(controls[at]);
 }
 
-/// Algorithm 1 inner loop, one warp per particle: the lanes share the particle's
-/// SampleSchedule(J) samples, each accumulating per-aircraft log J_T; a failure anywhere
-/// makes that aircraft's weight zero (-inf). Log-weights are reduced with shuffles. Each warp
-/// takes particles warp, warp + W, ... for the W warps launched, so the launch may hold
-/// fewer warps than particles (CudaBackendSettings::evaluate_warps_per_sm).
-__global__ void evaluate_kernel(ProblemView pv, const Control* controls, const ControlTrig* trig, int particles,
-                                std::uint64_t seed, std::uint32_t update, int iteration, int samples, double* log_w,
-                                double* survival) {
-  const int first = (blockIdx.x * blockDim.x + threadIdx.x) / kWarp;
-  const int warps = gridDim.x * blockDim.x / kWarp;
-  const int lane = threadIdx.x % kWarp;
+/// air_track of every (particle, aircraft), once per iteration: the samples share them.
+__global__ void air_track_kernel(ProblemView pv, const Control* controls, const ControlTrig* trig, int particles,
+                                 AirTrackStep* tracks) {
+  const int at = blockIdx.x * blockDim.x + threadIdx.x;
   const int n = pv.n_aircraft, h = pv.model.horizon;
-  double lw[kMaxAircraft];
-  int held[kMaxAircraft];
-  RolloutAircraft out[kMaxAircraft];
-  for (int particle = first; particle < particles; particle += warps) {
-    const Control* c = controls + static_cast<std::size_t>(particle) * n * h;
-    const ControlTrig* ct = trig + static_cast<std::size_t>(particle) * n * h;
-    for (int i = 0; i < n; ++i) {
-      lw[i] = 0.0;
-      held[i] = 0;
-    }
-    for (int s = lane; s < samples; s += kWarp) {
-      RngStream rng(seed, RngPurpose::Disturbance, update, static_cast<std::uint32_t>(iteration),
-                    static_cast<std::uint32_t>(particle), static_cast<std::uint32_t>(s));
-      rollout_sample(pv, c, &rng, out, RolloutRecord{}, ct);
-      for (int i = 0; i < n; ++i) {
-        held[i] += out[i].feasible_steps;
-        if (out[i].violations != 0) lw[i] = -INFINITY;
-        else lw[i] += log(fmax(static_cast<double>(out[i].total), kMinScore));
-      }
-    }
-    for (int i = 0; i < n; ++i) {
-      double v = lw[i];
-      int steps = held[i];
-      for (int offset = kWarp / 2; offset > 0; offset /= 2) {
-        v += __shfl_down_sync(0xffffffffu, v, offset);
-        steps += __shfl_down_sync(0xffffffffu, steps, offset);
-      }
-      if (lane == 0) {
-        log_w[static_cast<std::size_t>(particle) * n + i] = v;
-        survival[static_cast<std::size_t>(particle) * n + i] = steps;
-      }
-    }
-  }
+  if (at >= particles * n) return;
+  const int particle = at / n, i = at % n;
+  const std::size_t base = static_cast<std::size_t>(particle) * n * h;
+  air_track(pv, i, controls + base, trig + base, tracks + base + static_cast<std::size_t>(i) * h);
 }
 
 /// One block finds the best particle by particle_rank (ties to the lowest index, as on
@@ -259,6 +222,7 @@ struct CudaBackend::Impl {
   BackendStatus status;
   int threads_per_particle_kernel = 128;
   int sm_count = 1;
+  std::size_t max_shared_bytes = 48 * 1024;  ///< per block, with the opt-in (device property)
   SmcSettings settings;
   std::uint32_t update = 0;
   int n = 0, h = 0;
@@ -269,6 +233,7 @@ struct CudaBackend::Impl {
   DeviceArray<real> wind;
   DeviceArray<Control> controls, scratch, warm;
   DeviceArray<ControlTrig> trig;  ///< control_trig of controls
+  DeviceArray<AirTrackStep> tracks;  ///< air_track of every particle's aircraft, laid out as controls
   DeviceArray<unsigned char> warm_mask;
   DeviceArray<double> log_w, survival, cdf;
   DeviceArray<int> best_index;
@@ -291,7 +256,10 @@ CudaBackend::CudaBackend(CudaBackendSettings settings) : impl_(std::make_unique<
   impl_->status = impl_->select();
   if (!impl_->status.ok) return;
   cudaDeviceProp prop{};
-  if (cudaGetDeviceProperties(&prop, settings.device) == cudaSuccess) impl_->sm_count = prop.multiProcessorCount;
+  if (cudaGetDeviceProperties(&prop, settings.device) == cudaSuccess) {
+    impl_->sm_count = prop.multiProcessorCount;
+    impl_->max_shared_bytes = prop.sharedMemPerBlockOptin;
+  }
   // Launch size of the per-particle kernels from the device's occupancy calculator.
   int min_grid = 0, block = 0;
   if (cudaOccupancyMaxPotentialBlockSize(&min_grid, &block, resample_perturb_kernel) == cudaSuccess && block > 0) {
@@ -328,6 +296,7 @@ BackendStatus CudaBackend::load(const SmcProblem& problem, const SmcSettings& se
   TMA_TRY(check(m.controls.resize(particles * stride), "cudaMalloc controls"));
   TMA_TRY(check(m.scratch.resize(particles * stride), "cudaMalloc scratch"));
   TMA_TRY(check(m.trig.resize(particles * stride), "cudaMalloc control trig"));
+  TMA_TRY(check(m.tracks.resize(particles * stride), "cudaMalloc air tracks"));
   TMA_TRY(check(m.warm.resize(stride), "cudaMalloc warm"));
   TMA_TRY(check(m.warm_mask.resize(static_cast<std::size_t>(m.n)), "cudaMalloc warm mask"));
   TMA_TRY(check(m.log_w.resize(particles * static_cast<std::size_t>(m.n)), "cudaMalloc log weights"));
@@ -362,23 +331,58 @@ BackendStatus CudaBackend::load(const SmcProblem& problem, const SmcSettings& se
   return BackendStatus::success();
 }
 
+namespace {
+
+/// Launches rollout_kernel<A> with the layout's shared memory, raising the kernel's limit
+/// first when it needs more than the default 48 KB.
+template <int A>
+BackendStatus launch_rollouts(int grid, const RolloutLayout& layout, const ProblemView& view,
+                              const Control* controls, const ControlTrig* trig, const AirTrackStep* tracks,
+                              int particles, std::uint64_t seed,
+                              std::uint32_t update, int iteration, int samples, double* log_w, double* survival) {
+  if (layout.shared_bytes > 48 * 1024) {
+    TMA_TRY(check(cudaFuncSetAttribute(rollout_kernel<A>, cudaFuncAttributeMaxDynamicSharedMemorySize,
+                                       static_cast<int>(layout.shared_bytes)),
+                  "rollout kernel shared memory (wind grid or fleet too large for one block?)"));
+  }
+  rollout_kernel<A><<<grid, layout.threads_per_block, layout.shared_bytes>>>(
+      view, controls, trig, tracks, particles, seed, update, iteration, samples, log_w, survival);
+  return check(cudaGetLastError(), "rollout_kernel launch");
+}
+
+}  // namespace
+
 BackendStatus CudaBackend::evaluate(int iteration, int samples) {
   Impl& m = *impl_;
   if (!m.status.ok) return m.status;
-  const int block = m.cfg.evaluate_block_size;
-  const int warps_per_block = block / kWarp;
-  int grid = blocks_for(m.settings.particles, warps_per_block);
-  if (m.cfg.evaluate_warps_per_sm > 0) {  // fewer, longer-lived warps: less local memory in flight per SM
+  const RolloutLayout layout = rollout_layout(m.n, m.cfg.evaluate_block_size, m.view.wind, m.max_shared_bytes);
+  if (layout.particles_per_block < 1) {
+    return BackendStatus::failure("rollout kernel: one particle's wind grid and positions need " +
+                                  std::to_string(layout.particle_shared_bytes) + " B of shared memory, more than a " +
+                                  "block of this device has (" + std::to_string(m.max_shared_bytes) + " B)");
+  }
+  int grid = blocks_for(m.settings.particles, layout.particles_per_block);
+  if (m.cfg.evaluate_warps_per_sm > 0) {  // fewer, longer-lived blocks, each taking several particles
+    const int warps_per_block = layout.threads_per_block / kWarp;
     grid = std::min(grid, std::max(1, m.sm_count * m.cfg.evaluate_warps_per_sm / warps_per_block));
   }
   const std::size_t count = m.controls.size();
   const int tpb = m.threads_per_particle_kernel;
   control_trig_kernel<<<blocks_for(static_cast<int>(count), tpb), tpb>>>(m.controls.get(), count, m.trig.get());
   TMA_TRY(check(cudaGetLastError(), "control_trig_kernel launch"));
-  evaluate_kernel<<<grid, block>>>(m.view, m.controls.get(), m.trig.get(), m.settings.particles, m.settings.seed,
-                                   m.update,
-                                   iteration, samples, m.log_w.get(), m.survival.get());
-  TMA_TRY(check(cudaGetLastError(), "evaluate_kernel launch"));
+  const int tracks_count = m.settings.particles * m.n;
+  air_track_kernel<<<blocks_for(tracks_count, tpb), tpb>>>(m.view, m.controls.get(), m.trig.get(),
+                                                           m.settings.particles, m.tracks.get());
+  TMA_TRY(check(cudaGetLastError(), "air_track_kernel launch"));
+  if (layout.aircraft_per_thread == 1) {
+    TMA_TRY(launch_rollouts<1>(grid, layout, m.view, m.controls.get(), m.trig.get(), m.tracks.get(),
+                               m.settings.particles, m.settings.seed, m.update, iteration, samples, m.log_w.get(),
+                               m.survival.get()));
+  } else {
+    TMA_TRY(launch_rollouts<2>(grid, layout, m.view, m.controls.get(), m.trig.get(), m.tracks.get(),
+                               m.settings.particles, m.settings.seed, m.update, iteration, samples, m.log_w.get(),
+                               m.survival.get()));
+  }
   m.last_iteration = iteration;
   m.last_samples = samples;
   return BackendStatus::success();

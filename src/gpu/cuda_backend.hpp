@@ -12,11 +12,14 @@
 namespace tma::gpu {
 
 struct CudaBackendSettings {
-  int device = 0;             ///< CUDA device ordinal (nothing assumes only one GPU)
-  int evaluate_block_size = 128;  ///< threads per block of the rollout kernel (a multiple of 32; 128 measured best on an H100)
-  /// Rollout warps resident per multiprocessor; 0: one warp per particle, as many as the
-  /// hardware holds. Each thread keeps its sample's aircraft in local memory, so fewer warps
-  /// per SM keep more of it in L1 (tma-bench sweeps it).
+  int device = 0;  ///< CUDA device ordinal (nothing assumes only one GPU)
+  /// Threads per block asked of the rollout kernel (a multiple of 32). It runs a warp per
+  /// aircraft of a particle, so a block holds as many whole particles as fit in this many
+  /// threads, at least one (at most 1,024 threads): N = 10 takes 320 threads a particle.
+  int evaluate_block_size = 128;
+  /// Rollout warps resident per multiprocessor; 0: as many blocks as particles need, as
+  /// the hardware holds them. Fewer make each block take several particles in turn
+  /// (tma-bench sweeps it).
   int evaluate_warps_per_sm = 0;
 };
 

@@ -1,5 +1,6 @@
 tma_add_test(test_core
   SOURCES
+    test_air_track.cpp
     test_constraints.cpp
     test_costs.cpp
     test_determinism.cpp

@@ -20,8 +20,8 @@ namespace {
 
 /// Steps the plan holds in the nominal rollout (H when it is feasible throughout).
 int steps_held(const SmcProblem& p, const std::vector<Control>& plan) {
-  RolloutAircraft out[1];
-  rollout_sample(p.view(), plan.data(), nullptr, out);
+  std::vector<RolloutAircraft> out(static_cast<std::size_t>(p.n_aircraft()));
+  rollout_sample(p.view(), plan.data(), nullptr, out.data());
   return out[0].feasible_steps;
 }
 
@@ -32,10 +32,10 @@ TEST(Rollout, AnAircraftThatStallsIsNotIntegratedPastItsEnvelope) {
   const SmcProblem p = calm_departure_problem(h);
   const std::vector<Control> stall(static_cast<std::size_t>(h), Control{0.0f, 0.0f, p.model.envelope.climb_max_rad});
   std::vector<AircraftState> trajectory(static_cast<std::size_t>(h));
-  RolloutAircraft out[1];
+  std::vector<RolloutAircraft> out(static_cast<std::size_t>(p.n_aircraft()));
   RolloutRecord record;
   record.trajectory = trajectory.data();
-  rollout_sample(p.view(), stall.data(), nullptr, out, record);
+  rollout_sample(p.view(), stall.data(), nullptr, out.data(), record);
   ASSERT_NE(out[0].violations & kViolSpeed, 0u);
   const int held = out[0].feasible_steps;
   ASSERT_GT(held, 0);
@@ -59,8 +59,8 @@ TEST(Rollout, ASeparationLossIsCountedFromTheStepItHappens) {
   p.tasks.push_back(second);
   prepare_tasks(p);
   const std::vector<Control> level(12, Control{0.5f, 0.0f, 0.0f});
-  RolloutAircraft out[2];
-  rollout_sample(p.view(), level.data(), nullptr, out);
+  std::vector<RolloutAircraft> out(static_cast<std::size_t>(p.n_aircraft()));
+  rollout_sample(p.view(), level.data(), nullptr, out.data());
   for (const RolloutAircraft& o : out) {
     EXPECT_EQ(o.violations, kViolSeparation);
     EXPECT_EQ(o.feasible_steps, 0);

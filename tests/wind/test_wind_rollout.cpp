@@ -1,6 +1,7 @@
 // The wind inside a rollout: the predicted steps read the nominal wind at the update's start
 // time plus k dt; with sigma = 0 a sampled rollout is the nominal one bit for bit; and a copy
-// of an SmcProblem carries its own wind arrays.
+// of an SmcProblem carries its own wind arrays; and the realisation drawn as the GPU's lanes
+// draw it (normals by counter, rows in any order) is the CPU's, bit for bit.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -10,6 +11,8 @@
 #include "core/philox.hpp"
 #include "core/rollout.hpp"
 #include "core/smc_problem.hpp"
+#include "core/wind_disturbance.hpp"
+#include "core/wind_field.hpp"
 #include "wind_test_settings.hpp"
 
 namespace tma {
@@ -92,6 +95,38 @@ TEST(WindRollout, ACopiedProblemOwnsItsWind) {
   EXPECT_EQ(after.back().y_m, before.back().y_m);
   const std::vector<AircraftState> nominal = fly(copy, nullptr);
   EXPECT_NE(after.back().x_m, nominal.back().x_m);  // the wind did blow
+}
+
+// The GPU's rollout kernel spreads one realisation over a sample's lanes: lane l draws normal
+// pairs l, l + lanes, ... by counter and updates rows l, l + lanes, ... . Drawn that way here
+// (pairs and rows visited backwards, as no single lane would), every step's node values equal
+// wind_begin / wind_advance's exactly, for the correlated grid and the i.i.d. field.
+TEST(WindRollout, RealisationDrawnByCounterAndRowIsTheSequentialOneBitForBit) {
+  WindSettings iid = test::short_scale_wind();
+  iid.kind = WindKind::IidGaussian;
+  for (const WindSettings& settings : {test::short_scale_wind(), iid}) {
+    const WindField field(settings, test::default_model());
+    const WindModel m = field.view();
+    RngStream sequential(7, RngPurpose::Disturbance, 3, 2, 11, 5);
+    const RngStream by_counter(7, RngPurpose::Disturbance, 3, 2, 11, 5);
+    const int rows = wind_rows(m), pairs = wind_normals_per_step(m) / 2;
+    ASSERT_GT(rows, 0);
+    WindState expect;
+    std::vector<real> normals(static_cast<std::size_t>(rows)), nodes(static_cast<std::size_t>(rows), 0.0f);
+    for (int k = 0; k < 6; ++k) {
+      if (k == 0) wind_begin(m, sequential, expect);
+      else wind_advance(m, sequential, expect);
+      for (int p = pairs - 1; p >= 0; --p) {
+        by_counter.normal_pair_at(static_cast<std::uint32_t>(k * pairs + p), normals[2 * p], normals[2 * p + 1]);
+      }
+      for (int r = rows - 1; r >= 0; --r) nodes[r] = wind_row_value(m, k == 0, r, normals.data(), nodes[r]);
+      const int n = rows / 2;
+      for (int r = 0; r < n; ++r) {
+        ASSERT_EQ(nodes[r], expect.u_mps[r]) << "step " << k << " node " << r;
+        ASSERT_EQ(nodes[n + r], expect.v_mps[r]) << "step " << k << " node " << r;
+      }
+    }
+  }
 }
 
 }  // namespace

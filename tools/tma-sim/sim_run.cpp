@@ -28,13 +28,7 @@ config::SolverConfig load_solver(const SimOptions& o, const std::string& scenari
 }
 
 std::unique_ptr<RolloutBackend> make_backend(const config::SolverConfig& s, std::string* chosen) {
-  BackendRequest req;
-  req.kind = s.backend;
-  req.cuda_device = s.cuda_device;
-  req.cuda_block_size = s.cuda_block_size;
-  req.cuda_warps_per_sm = s.cuda_warps_per_sm;
-  req.cpu_threads = s.smc.threads;
-  BackendChoice c = tma::make_backend(req);
+  BackendChoice c = tma::make_backend(config::backend_request(s));
   if (!c.backend) throw std::runtime_error(c.reason);
   if (chosen != nullptr) {
     if (*chosen != c.name) spdlog::info("backend {}: {}", c.name, c.reason);

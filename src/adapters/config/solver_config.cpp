@@ -159,4 +159,14 @@ SolverConfig load_solver_config(const std::string& path) {
   return read_solver_config(root);
 }
 
+BackendRequest backend_request(const SolverConfig& solver) {
+  BackendRequest request;
+  request.kind = solver.backend;
+  request.cuda_device = solver.cuda_device;
+  request.cuda_block_size = solver.cuda_block_size;
+  request.cuda_warps_per_sm = solver.cuda_warps_per_sm;
+  request.cpu_threads = solver.smc.threads;
+  return request;
+}
+
 } // namespace tma::config

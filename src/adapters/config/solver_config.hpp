@@ -7,6 +7,7 @@
 #include "config_node.hpp"
 #include "core/model_settings.hpp"
 #include "core/smc_settings.hpp"
+#include "gpu/backend_factory.hpp"
 
 namespace tma::config {
 
@@ -23,5 +24,9 @@ struct SolverConfig {
 /// Reads a solver profile; every key optional (defaults: SPEC), unknown keys rejected.
 SolverConfig load_solver_config(const std::string& path);
 SolverConfig read_solver_config(ConfigNode& node);
+
+/// The backend a profile asks for (its backend, cuda_* keys and smc.threads), as the
+/// service and tma-sim hand it to make_backend.
+BackendRequest backend_request(const SolverConfig& solver);
 
 } // namespace tma::config

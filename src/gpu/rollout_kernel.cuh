@@ -1,0 +1,206 @@
+#pragma once
+/// @file rollout_kernel.cuh
+/// @brief The rollout kernel: Algorithm 1's inner loop ("disturb" to "weighting"). One warp
+/// per aircraft of a particle, its 32 lanes over 32 of the particle's SampleSchedule(J)
+/// samples at a time, so a warp's lanes fly the same aircraft under the same controls and
+/// take the same branches (arrival or departure terms, thrust segment, flow-field region);
+/// they differ only in the wind. Each thread keeps one aircraft's state, sums and outcome in
+/// registers (two for fleets wider than 32) and steps it with the CPU's rollout_aircraft_step,
+/// taking the wind-free part of each step from the particle's air_track (computed once per
+/// particle and aircraft by air_track_kernel) while the sample follows it.
+/// The warps of a particle share, in shared memory:
+/// - each sample's wind realisation: the warps draw its normals by counter
+///   (RngStream::normal_pair_at: the numbers the CPU draws in turn) and update its rows
+///   (wind_row_value), then every aircraft interpolates it;
+/// - the aircraft positions after each step, for the separation checks (report eq.
+///   avoidance): each thread marks its own aircraft against every other, the set the CPU
+///   marks pair by pair.
+/// The per-(particle, aircraft) log-weights and steps held are summed over the lanes by
+/// shuffles.
+#include <cuda_runtime.h>
+
+#include <cstdint>
+
+#include "core/rollout.hpp"
+
+namespace tma::gpu {
+
+constexpr int kWarpLanes = 32;
+constexpr unsigned kFullWarp = 0xffffffffu;
+/// Floor of J_T before the log, as on the CPU.
+constexpr double kMinRolloutScore = 1e-30;
+
+/// Largest block: the kernel is compiled for it (at most 64 registers a thread), so any
+/// particle's warps fit in one block.
+constexpr int kMaxRolloutThreads = 1024;
+
+/// How one particle's aircraft map onto warps.
+struct RolloutLayout {
+  int aircraft_per_thread;  ///< A: 1, or 2 for fleets wider than a warp
+  int warps_per_particle;   ///< ceil(n / A)
+  int particles_per_block;  ///< as many whole particles as the block size holds (at least 1)
+  int threads_per_block;
+  std::size_t shared_bytes;  ///< per block
+  std::size_t particle_shared_bytes;  ///< of one particle
+};
+
+/// Floats of one sample's wind in shared memory: this step's normals or the realisation's
+/// rows, plus one so that the 32 samples of a warp fall in different banks (an odd stride).
+__host__ __device__ inline int wind_stride_floats(const WindModel& m) { return wind_rows(m) + 1; }
+
+/// Shared memory of one particle, in float4: positions [aircraft slot][lane], then the
+/// normals and the rows of each lane's sample.
+__host__ __device__ inline int shared_float4_per_particle(const WindModel& m, int slots) {
+  return slots * kWarpLanes + (2 * kWarpLanes * wind_stride_floats(m) + 3) / 4;
+}
+
+/// The layout for n aircraft with about `block_size` threads per block and at most
+/// `max_shared_bytes` of shared memory per block; particles_per_block is 0 when not even one
+/// particle fits (a wind grid too large for the device).
+inline RolloutLayout rollout_layout(int n_aircraft, int block_size, const WindModel& wind,
+                                    std::size_t max_shared_bytes) {
+  RolloutLayout l{};
+  l.aircraft_per_thread = n_aircraft > kWarpLanes ? 2 : 1;
+  l.warps_per_particle = (n_aircraft + l.aircraft_per_thread - 1) / l.aircraft_per_thread;
+  const int particle_threads = l.warps_per_particle * kWarpLanes;
+  const int threads = block_size < kMaxRolloutThreads ? block_size : kMaxRolloutThreads;
+  const int slots = l.warps_per_particle * l.aircraft_per_thread;
+  const std::size_t particle_bytes = shared_float4_per_particle(wind, slots) * sizeof(float4);
+  const int by_threads = threads / particle_threads > 1 ? threads / particle_threads : 1;
+  const int by_shared = static_cast<int>(max_shared_bytes / particle_bytes);
+  l.particles_per_block = by_threads < by_shared ? by_threads : by_shared;
+  l.threads_per_block = l.particles_per_block * particle_threads;
+  l.shared_bytes = static_cast<std::size_t>(l.particles_per_block) * particle_bytes;
+  l.particle_shared_bytes = particle_bytes;
+  return l;
+}
+
+template <int A>
+__global__ void __launch_bounds__(kMaxRolloutThreads)
+    rollout_kernel(ProblemView pv, const Control* controls, const ControlTrig* trig, const AirTrackStep* tracks,
+                   int particles, std::uint64_t seed, std::uint32_t update, int iteration, int samples, double* log_w,
+                   double* survival) {
+  extern __shared__ float4 shared[];
+  const int n = pv.n_aircraft, h = pv.model.horizon;
+  const int warps = (n + A - 1) / A;  // per particle
+  const int particles_per_block = blockDim.x / (warps * kWarpLanes);
+  const int warp = threadIdx.x / kWarpLanes, lane = threadIdx.x % kWarpLanes;
+  const int local = warp / warps;  // particle within the block
+  const int slot = warp % warps;   // aircraft slot + a * warps
+  const int rows = wind_rows(pv.wind);
+  const int pairs = rows / 2;  // normals come in Box-Muller pairs; a step draws an even count
+  const int stride = wind_stride_floats(pv.wind);
+  float4* positions = shared + local * shared_float4_per_particle(pv.wind, warps * A);
+  real* normals = reinterpret_cast<real*>(positions + warps * A * kWarpLanes) + lane * stride;
+  real* nodes = normals + kWarpLanes * stride;
+  const real* wind_u = rows > 0 ? nodes : nullptr;
+  const real* wind_v = rows > 0 ? nodes + rows / 2 : nullptr;
+  const SeparationMinima planning = planning_minima(pv.model.separation);
+  const real dt = pv.model.dt_s;
+
+  // Every thread of a block passes the same barriers: the loops below have block-uniform
+  // bounds, and threads without work (a particle or sample past the end) only skip it.
+  for (int first = blockIdx.x * particles_per_block; first < particles; first += gridDim.x * particles_per_block) {
+    const int particle = first + local;
+    const bool particle_valid = particle < particles;
+    const Control* c = controls + static_cast<std::size_t>(particle_valid ? particle : 0) * n * h;
+    const ControlTrig* ct = trig + static_cast<std::size_t>(particle_valid ? particle : 0) * n * h;
+    const AirTrackStep* track = tracks + static_cast<std::size_t>(particle_valid ? particle : 0) * n * h;
+    double lw[A];
+    int held[A];
+    for (int a = 0; a < A; ++a) {
+      lw[a] = 0.0;
+      held[a] = 0;
+    }
+    const int rounds = (samples + kWarpLanes - 1) / kWarpLanes;
+    for (int round = 0; round < rounds; ++round) {
+      const int sample = round * kWarpLanes + lane;
+      const bool active = particle_valid && sample < samples;
+      const RngStream rng(seed, RngPurpose::Disturbance, update, static_cast<std::uint32_t>(iteration),
+                          static_cast<std::uint32_t>(particle), static_cast<std::uint32_t>(sample));
+      AircraftState s[A];
+      TermSums sums[A];
+      RolloutAircraft out[A];
+      TrackFollower follow[A];
+      bool mine[A], landed_before[A];
+      for (int a = 0; a < A; ++a) {
+        const int i = slot + a * warps;
+        mine[a] = active && i < n;
+        s[a] = mine[a] ? pv.tasks[i].initial : AircraftState{};
+        sums[a] = TermSums{};
+        out[a] = fresh_rollout_aircraft(h);
+        landed_before[a] = false;
+        follow[a].steps = track + (i < n ? i : 0) * h;
+      }
+      for (int k = 0; k < h; ++k) {
+        // The sample's realisation for this step: rollout_sample's wind_step, spread over
+        // the particle's warps (pairs, then rows).
+        if (active) {
+          for (int p = slot; p < pairs; p += warps) {
+            rng.normal_pair_at(static_cast<std::uint32_t>(k * pairs + p), normals[2 * p], normals[2 * p + 1]);
+          }
+        }
+        __syncthreads();
+        if (active) {
+          for (int r = slot; r < rows; r += warps) {
+            nodes[r] = wind_row_value(pv.wind, k == 0, r, normals, k == 0 ? 0.0f : nodes[r]);
+          }
+        }
+        __syncthreads();
+        const real t_s = pv.start_time_s + static_cast<real>(k) * dt;
+        bool checks[A];
+        for (int a = 0; a < A; ++a) {
+          const int i = slot + a * warps;
+          if (mine[a]) {
+            rollout_aircraft_step(pv, i, k, c, ct, wind_u, wind_v, t_s, landed_before[a], s[a], sums[a], out[a],
+                                  &follow[a]);
+          }
+          checks[a] = mine[a] && checks_separation(landed_before[a], out[a]);
+          positions[i * kWarpLanes + lane] = make_float4(s[a].x_m, s[a].y_m, s[a].z_m, checks[a] ? 1.0f : 0.0f);
+        }
+        __syncthreads();
+        // Binary constraints among the aircraft still flying at this step.
+        for (int a = 0; a < A; ++a) {
+          if (!checks[a]) continue;
+          const int i = slot + a * warps;
+          for (int j = 0; j < n; ++j) {
+            const float4 o = positions[j * kWarpLanes + lane];
+            AircraftState other;
+            other.x_m = o.x;
+            other.y_m = o.y;
+            other.z_m = o.z;
+            if (j != i && o.w != 0.0f && !separated(planning, s[a], other)) {
+              note_violations(out[a], kViolSeparation, k);
+            }
+          }
+        }
+        for (int a = 0; a < A; ++a) {
+          if (out[a].landed_step != 0) landed_before[a] = true;
+        }
+      }
+      for (int a = 0; a < A; ++a) {
+        if (!mine[a]) continue;
+        const real total = rollout_aircraft_costs(pv, slot + a * warps, sums[a]).total;
+        held[a] += out[a].feasible_steps;
+        if (out[a].violations != 0) lw[a] = -INFINITY;
+        else lw[a] += log(fmax(static_cast<double>(total), kMinRolloutScore));
+      }
+    }
+    // Sum over the lanes (the samples) into lane 0.
+    for (int a = 0; a < A; ++a) {
+      double v = lw[a];
+      int steps = held[a];
+      for (int offset = kWarpLanes / 2; offset > 0; offset /= 2) {
+        v += __shfl_down_sync(kFullWarp, v, offset);
+        steps += __shfl_down_sync(kFullWarp, steps, offset);
+      }
+      const int i = slot + a * warps;
+      if (lane == 0 && particle_valid && i < n) {
+        log_w[static_cast<std::size_t>(particle) * n + i] = v;
+        survival[static_cast<std::size_t>(particle) * n + i] = steps;
+      }
+    }
+  }
+}
+
+}  // namespace tma::gpu
