@@ -1,8 +1,8 @@
 #pragma once
 /// @file wind_disturbance.hpp
-/// @brief The disturbance interface of a rollout: three host-device calls that every
-/// backend and the plant use. One realisation (a WindState) is shared by all aircraft of a
-/// (particle, sample), so nearby aircraft see correlated wind.
+/// @brief The disturbance interface of a rollout: host-device calls that every backend and
+/// the plant use. One realisation (a WindState) is shared by all aircraft of a (particle,
+/// sample), so nearby aircraft see correlated wind.
 ///
 ///   WindState s;                    // per realisation
 ///   wind_begin(m, rng, s);          // step 0: W(0) = Q-hat v(0)
@@ -10,7 +10,9 @@
 ///   wind_advance(m, rng, s);        // next step: W(k+1) = a W(k) + Q v(k+1)
 ///
 /// The random numbers come from the caller's RngStream (counter-based, so runs replay and
-/// the CPU and the GPU draw the same field).
+/// the CPU and the GPU draw the same field). A step is wind_step: its normals in draw order,
+/// then each row by wind_row_value; the GPU spreads both over a particle's warps (normals by
+/// RngStream::normal_pair_at), the CPU does them in turn.
 #include "aircraft_state.hpp"
 #include "hd.hpp"
 #include "philox.hpp"

@@ -106,8 +106,9 @@ SmcProblem fleet(int arrivals, int departures) {
   return p;
 }
 
-// A small fleet and one over a warp's width of aircraft (arrivals, departures), with one warp
-// per particle or (third value > 0) that many resident warps per SM, each taking several.
+// A small fleet and one over a warp's width of aircraft (two aircraft a thread), arrivals and
+// departures, with every particle's block resident at once or (third value > 0) that many
+// resident warps per SM, each block taking several particles in turn.
 class GpuWeights : public ::testing::TestWithParam<std::tuple<int, int, int>> {};
 
 TEST_P(GpuWeights, MatchTheCpuForTheSameControlsAndRandomNumbers) {

@@ -15,8 +15,8 @@ struct SolverConfig {
   std::string name = "default";
   std::string backend = "cpu";  ///< auto | cpu | cuda
   int cuda_device = 0;
-  int cuda_block_size = 128;   ///< threads per block of the rollout kernel
-  int cuda_warps_per_sm = 0;   ///< resident rollout warps per SM; 0 = one warp per particle
+  int cuda_block_size = 128;   ///< threads per block asked of the rollout kernel (whole particles, at least one)
+  int cuda_warps_per_sm = 0;   ///< resident rollout warps per SM; 0 = as many as the particles need
   SmcSettings smc;
   ModelSettings model;
 };
