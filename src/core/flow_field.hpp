@@ -29,6 +29,10 @@ struct FlowSample {
   real theta;        ///< atan2(y, x) in the runway frame
 };
 
+/// Largest rounding error of the bounded field's arc angle: 1 mrad, 15 m of arc at
+/// R_max = 15 km, thousands of times float's error there.
+constexpr real kSweepRoundingRad = 1e-3f;
+
 /// Evaluates the field at p (runway frame). `max_radius_m` <= 0 means pure SPEC E4.
 TMA_HD inline FlowSample flow_sample(RunwayPoint p, real max_radius_m) {
   const real d2 = p.x_m * p.x_m + p.y_m * p.y_m;
@@ -64,6 +68,12 @@ TMA_HD inline FlowSample flow_sample(RunwayPoint p, real max_radius_m) {
   real sweep = side * (a_t - a_o);
   sweep = std::fmod(sweep, kTwoPi);
   if (sweep < 0.0f) sweep += kTwoPi;
+  // In the half plane each circle serves, the arc never wraps round: a tangent point just
+  // past the threshold would need the aircraft on the other side of the axis. Only on the
+  // axis itself (y = 0, the final approach) is the tangent point the threshold, and there
+  // rounding put it past about one time in six, adding a whole turn (2 pi R, 94 km) to the
+  // distance to go. Such a sweep is 0.
+  if (sweep > kTwoPi - kSweepRoundingRad) sweep = 0.0f;
   return {wrap_pi(heading), tangent_len + r * sweep, d, theta};
 }
 

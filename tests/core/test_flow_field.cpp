@@ -5,6 +5,7 @@
 
 #include "core/angles.hpp"
 #include "core/flow_field.hpp"
+#include "core/model_settings.hpp"
 
 namespace tma {
 namespace {
@@ -78,4 +79,24 @@ TEST(FlowField, AnyRunwayHeadingGivesTheSameFieldInItsFrame) {
 }
 
 }  // namespace
+// On the extended centreline in front of the runway (y = 0 exactly, and within rounding of
+// it) the bounded field leads straight in: heading along the axis, distance to go the
+// distance to the threshold. Rounding used to put the tangent point just past the
+// threshold for about one point in six on the axis and add a whole turn (2 pi R_max) to the
+// distance, so an arrival on final saw a glide angle for 94 km more and stayed high.
+TEST(FlowField, OnTheApproachAxisTheDistanceToGoIsTheDistance) {
+  const real r_max = ModelSettings{}.flow.max_radius_m;
+  int checked = 0;
+  for (real x = 500.0f; x < 45000.0f; x += 37.3f) {
+    for (real y : {0.0f, -0.0f, 1e-3f, -1e-3f, 0.05f, -0.05f}) {
+      const FlowSample f = flow_sample(RunwayPoint{x, y}, r_max);
+      ASSERT_NEAR(f.distance_m, x, 1.0f) << "x " << x << " y " << y;
+      // E4 near the axis: chi_hat = 2 theta + pi with theta about y / x.
+      ASSERT_NEAR(std::fabs(f.heading), kPi, 2.0f * std::fabs(y) / x + 1e-5f) << "x " << x << " y " << y;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 7000);
+}
+
 }  // namespace tma
