@@ -99,14 +99,19 @@ class RngStream {
   /// way, each drawing its own part of the sequence, with the very numbers the CPU draws in
   /// turn.
   TMA_HD void normal_pair_at(std::uint32_t pair, real& first, real& second) const {
-    const Philox4x32 b = philox4x32_10(Philox4x32{{pair / 2, base_[0], base_[1], base_[2]}}, k0_, k1_);
+    const Philox4x32 b = block(pair / 2);
     const int w = 2 * static_cast<int>(pair % 2);
     box_muller(uniform_from_bits(b.v[w]), uniform_from_bits(b.v[w + 1]), first, second);
   }
 
  private:
+  /// Block i of the stream: four 32-bit words.
+  TMA_HD Philox4x32 block(std::uint32_t i) const {
+    return philox4x32_10(Philox4x32{{i, base_[0], base_[1], base_[2]}}, k0_, k1_);
+  }
+
   TMA_HD void refill() {
-    buf_ = philox4x32_10(Philox4x32{{block_++, base_[0], base_[1], base_[2]}}, k0_, k1_);
+    buf_ = block(block_++);
     used_ = 0;
   }
 

@@ -126,13 +126,13 @@ TMA_HD inline void rollout_aircraft_step(const ProblemView& pv, int i, int k, co
   const PerformanceParams& perf = pv.perf[t.perf_index];
   const int at = i * pv.model.horizon + k;
   const Control c = controls[at];
-  const ControlTrig ct = trig != nullptr ? trig[at] : control_trig(c);
   const Wind w = wind_at_nodes(pv.wind, wind_u, wind_v, s.x_m, s.y_m, s.z_m, t_s);
   const AeroConfig cfg = aero_config_for(pv.model.approach, t.role, pv.arrival_runway, s);
   AirStep air;
   if (track != nullptr && track->following && track->steps[k].config == cfg) {
     air = track->steps[k].air;
   } else {
+    const ControlTrig ct = trig != nullptr ? trig[at] : control_trig(c);  // only off the track
     air = step_air(perf, cfg, s, c, ct, pv.model.dt_s);
     if (track != nullptr) track->following = false;
   }
