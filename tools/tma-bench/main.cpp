@@ -35,7 +35,18 @@ struct Row {
   long long rollouts = 0;
   double rollouts_per_s = 0, aircraft_steps_per_s = 0;
   double ratio = 0;  ///< GPU aircraft-steps/s over CPU's, same N and L
+  std::string failure;  ///< why the backend stopped (empty: every update ran)
 };
+
+/// A JSON string literal.
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
 
 SmcProblem make_problem(const config::ScenarioConfig& sc, const ModelSettings& model, int n) {
   SmcProblem p;
@@ -61,9 +72,8 @@ SmcProblem make_problem(const config::ScenarioConfig& sc, const ModelSettings& m
 Row measure(RolloutBackend& backend, const std::string& name, const SmcProblem& p, SmcSettings s, int repeats,
             int block, int warps_per_sm = 0) {
   std::vector<double> ms;
-  SmcResult last;
-  run_smc(backend, p, s, 1000, {}, {});  // warm-up: allocation, module load
-  for (int r = 0; r < repeats; ++r) {
+  SmcResult last = run_smc(backend, p, s, 1000, {}, {});  // warm-up: allocation, module load
+  for (int r = 0; r < repeats && last.status.ok; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
     last = run_smc(backend, p, s, static_cast<std::uint32_t>(r), {}, {});
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
@@ -73,7 +83,9 @@ Row measure(RolloutBackend& backend, const std::string& name, const SmcProblem& 
     }
   }
   std::sort(ms.begin(), ms.end());
+  if (ms.empty()) ms.push_back(0.0);  // the warm-up failed
   Row row;
+  if (!last.status.ok) row.failure = last.status.reason;
   row.backend = name;
   row.aircraft = p.n_aircraft();
   row.particles = s.particles;
@@ -101,6 +113,7 @@ void print(const std::vector<Row>& rows, std::ostream& out) {
                   static_cast<double>(r.rollouts), r.rollouts_per_s, r.aircraft_steps_per_s,
                   r.ratio > 0 ? (std::to_string(static_cast<long long>(r.ratio + 0.5)) + "x").c_str() : "-");
     out << line;
+    if (!r.failure.empty()) out << "       FAILED: " << r.failure << "\n";
   }
 }
 
@@ -116,7 +129,8 @@ void write_json(const std::string& path, const std::string& device, const std::v
         << ", \"warps_per_sm\": " << r.warps_per_sm
         << ", \"median_ms\": " << r.median_ms << ", \"iterations_done\": " << r.iterations_done
         << ", \"rollouts\": " << r.rollouts << ", \"rollouts_per_s\": " << r.rollouts_per_s
-        << ", \"aircraft_steps_per_s\": " << r.aircraft_steps_per_s << ", \"gpu_over_cpu\": " << r.ratio << "}"
+        << ", \"aircraft_steps_per_s\": " << r.aircraft_steps_per_s << ", \"gpu_over_cpu\": " << r.ratio
+        << ", \"failure\": " << json_string(r.failure) << "}"
         << (i + 1 < rs.size() ? "," : "") << "\n";
     }
     f << "  ]";
@@ -147,7 +161,9 @@ int main(int argc, char** argv) {
   app.add_option("--solver", solver, "solver profile (J_max, schedule, model)");
   app.add_option("--aircraft", aircraft, "aircraft counts N");
   app.add_option("--particles", particles, "particle counts L");
-  app.add_option("--blocks", blocks, "block sizes of the sweep (N = 10, L = 10,240)");
+  app.add_option("--blocks", blocks,
+                 "threads per block asked of the rollout kernel in the sweep (N = 10, L = 10,240; a block holds "
+                 "whole particles, at least one)");
   app.add_option("--warps-per-sm", warps_per_sm,
                  "resident rollout warps per SM of the second sweep (N = 10, L = 10,240, block 128; 0 = all)");
   app.add_option("--repeats", repeats, "timed updates per row (median)");
@@ -242,5 +258,12 @@ int main(int argc, char** argv) {
   }
   write_json(json, device_name, rows, sweep, warp_sweep);
   std::cout << "wrote " << json << "\n";
+  // A row whose backend failed is in the table and the JSON with its reason; the exit code
+  // says so too, for scripts.
+  for (const std::vector<Row>* set : {&rows, &sweep, &warp_sweep}) {
+    for (const Row& r : *set) {
+      if (!r.failure.empty()) return 1;
+    }
+  }
   return 0;
 }
