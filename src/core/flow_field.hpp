@@ -71,8 +71,8 @@ TMA_HD inline FlowSample flow_sample(RunwayPoint p, real max_radius_m) {
   // In the half plane each circle serves, the arc never wraps round: a tangent point just
   // past the threshold would need the aircraft on the other side of the axis. Only on the
   // axis itself (y = 0, the final approach) is the tangent point the threshold, and there
-  // rounding put it past about one time in six, adding a whole turn (2 pi R, 94 km) to the
-  // distance to go. Such a sweep is 0.
+  // rounding put it past for about one axis point in 16, adding a whole turn (2 pi R,
+  // 94 km) to the distance to go. Such a sweep is 0.
   if (sweep > kTwoPi - kSweepRoundingRad) sweep = 0.0f;
   return {wrap_pi(heading), tangent_len + r * sweep, d, theta};
 }

@@ -82,7 +82,7 @@ TEST(FlowField, AnyRunwayHeadingGivesTheSameFieldInItsFrame) {
 // On the extended centreline in front of the runway (y = 0 exactly, and within rounding of
 // it) the bounded field leads straight in: heading along the axis, distance to go the
 // distance to the threshold. Rounding used to put the tangent point just past the
-// threshold for about one point in six on the axis and add a whole turn (2 pi R_max) to the
+// threshold for about one point in 16 on the axis and add a whole turn (2 pi R_max) to the
 // distance, so an arrival on final saw a glide angle for 94 km more and stayed high.
 TEST(FlowField, OnTheApproachAxisTheDistanceToGoIsTheDistance) {
   const real r_max = ModelSettings{}.flow.max_radius_m;
