@@ -159,20 +159,21 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
           positions[i * kWarpLanes + lane] = make_float4(s[a].x_m, s[a].y_m, s[a].z_m, checks[a] ? 1.0f : 0.0f);
         }
         __syncthreads();
-        // Binary constraints among the aircraft still flying at this step.
+        // Binary constraints among the aircraft still flying at this step. Non-short-circuit
+        // operators and one note after the loop keep the loop free of branches.
         for (int a = 0; a < A; ++a) {
           if (!checks[a]) continue;
           const int i = slot + a * warps;
+          bool lost = false;
           for (int j = 0; j < n; ++j) {
             const float4 o = positions[j * kWarpLanes + lane];
             AircraftState other;
             other.x_m = o.x;
             other.y_m = o.y;
             other.z_m = o.z;
-            if (j != i && o.w != 0.0f && !separated(planning, s[a], other)) {
-              note_violations(out[a], kViolSeparation, k);
-            }
+            lost = lost | ((j != i) & (o.w != 0.0f) & !separated(planning, s[a], other));
           }
+          if (lost) note_violations(out[a], kViolSeparation, k);
         }
         for (int a = 0; a < A; ++a) {
           if (out[a].landed_step != 0) landed_before[a] = true;
