@@ -26,7 +26,7 @@ struct FlowSample {
   real heading;      ///< chi_hat in the runway frame
   real distance_m;   ///< s, along the field line to the threshold (SPEC E5)
   real direct_m;     ///< d, straight-line distance to the threshold
-  real theta;        ///< atan2(y, x) in the runway frame
+  RunwayPoint at;    ///< where it was taken, runway frame (theta = atan2(y, x) when needed)
 };
 
 /// Largest rounding error of the bounded field's arc angle: 1 mrad, 15 m of arc at
@@ -37,44 +37,48 @@ constexpr real kSweepRoundingRad = 1e-3f;
 TMA_HD inline FlowSample flow_sample(RunwayPoint p, real max_radius_m) {
   const real d2 = p.x_m * p.x_m + p.y_m * p.y_m;
   const real d = std::sqrt(d2);
-  const real theta = std::atan2(p.y_m, p.x_m);
   const bool bounded = max_radius_m > 0.0f && d2 > 2.0f * max_radius_m * std::fabs(p.y_m);
   if (!bounded) {
     // SPEC E4 and E5: chi_hat = 2 theta + pi, s = d |theta| / sin|theta|.
+    const real theta = std::atan2(p.y_m, p.x_m);
     const real at = std::fabs(theta);
     real s = d;
     if (at > 1e-4f) {
       const real sn = std::sin(at);
       s = d * at / (sn > 1e-3f ? sn : 1e-3f);
     }
-    return {wrap_pi(2.0f * theta + kPi), s, d, theta};
+    return {wrap_pi(2.0f * theta + kPi), s, d, p};
   }
   // Outside the limit circle on the aircraft's side (the +y side on the axis itself):
-  // clockwise around (0, +R) for y >= 0, counter-clockwise around (0, -R) for y < 0.
+  // clockwise around C = (0, +R) for y >= 0, counter-clockwise around (0, -R) for y < 0.
+  // The point is outside that circle (|P - C|^2 = d^2 - 2 R |y| + R^2 > R^2), so a tangent
+  // exists; everything below is vector algebra, with an atan2 only for the two angles.
   const real side = p.y_m >= 0.0f ? 1.0f : -1.0f;
   const real r = max_radius_m;
-  const real cx = 0.0f, cy = side * r;
-  const real dx = cx - p.x_m, dy = cy - p.y_m;
+  const real cy = side * r;
+  const real dx = -p.x_m, dy = cy - p.y_m;  // P to C
   const real dc = std::sqrt(dx * dx + dy * dy);
-  const real alpha = std::asin(r / dc);           // between the centre line and the tangent
-  const real heading = std::atan2(dy, dx) + side * alpha;  // centre on the right when clockwise
   const real tangent_len = std::sqrt(dc * dc - r * r);
-  const real tx = p.x_m + tangent_len * std::cos(heading);
-  const real ty = p.y_m + tangent_len * std::sin(heading);
-  // Arc from the tangent point to the threshold (at angle -side * pi/2 about the centre),
-  // in the direction of travel.
-  const real a_t = std::atan2(ty - cy, tx - cx);
-  const real a_o = -side * 0.5f * kPi;
-  real sweep = side * (a_t - a_o);
-  sweep = std::fmod(sweep, kTwoPi);
+  // The tangent direction: the unit vector to C turned by alpha towards the side of travel,
+  // sin(alpha) = R / |P - C| and cos(alpha) = tangent / |P - C|.
+  const real inv = 1.0f / dc;
+  const real ux = dx * inv, uy = dy * inv;
+  const real cos_a = tangent_len * inv, sin_a = side * r * inv;
+  const real ex = ux * cos_a - uy * sin_a;
+  const real ey = ux * sin_a + uy * cos_a;
+  // Arc from the tangent point T to the threshold, in the direction of travel: the angle
+  // from T - C round to O - C = (0, -side R), in [0, 2 pi).
+  const real vx = p.x_m + tangent_len * ex;
+  const real vy = p.y_m + tangent_len * ey - cy;
+  real sweep = std::atan2(vx, -side * vy);
   if (sweep < 0.0f) sweep += kTwoPi;
   // In the half plane each circle serves, the arc never wraps round: a tangent point just
   // past the threshold would need the aircraft on the other side of the axis. Only on the
   // axis itself (y = 0, the final approach) is the tangent point the threshold, and there
-  // rounding put it past for about one axis point in 16, adding a whole turn (2 pi R,
-  // 94 km) to the distance to go. Such a sweep is 0.
+  // rounding can put it past, adding a whole turn (2 pi R, 94 km) to the distance to go.
+  // Such a sweep is 0.
   if (sweep > kTwoPi - kSweepRoundingRad) sweep = 0.0f;
-  return {wrap_pi(heading), tangent_len + r * sweep, d, theta};
+  return {std::atan2(ey, ex), tangent_len + r * sweep, d, p};
 }
 
 /// Flow-field heading in the local frame from a sample.
