@@ -48,10 +48,10 @@ struct RolloutLayout {
 /// rows, plus one so that the 32 samples of a warp fall in different banks (an odd stride).
 __host__ __device__ inline int wind_stride_floats(const WindModel& m) { return wind_rows(m) + 1; }
 
-/// Shared memory of one particle, in float4: positions [aircraft slot][lane], then the
-/// normals and the rows of each lane's sample.
+/// Shared memory of one particle, in float4: positions [aircraft slot][lane], then two
+/// buffers of normals (this step's, the next's) and the rows of each lane's sample.
 __host__ __device__ inline int shared_float4_per_particle(const WindModel& m, int slots) {
-  return slots * kWarpLanes + (2 * kWarpLanes * wind_stride_floats(m) + 3) / 4;
+  return slots * kWarpLanes + (3 * kWarpLanes * wind_stride_floats(m) + 3) / 4;
 }
 
 /// The layout for n aircraft with about `block_size` threads per block and at most
@@ -91,8 +91,10 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
   const int pairs = rows / 2;  // normals come in Box-Muller pairs; a step draws an even count
   const int stride = wind_stride_floats(pv.wind);
   float4* positions = shared + local * shared_float4_per_particle(pv.wind, warps * A);
-  real* normals = reinterpret_cast<real*>(positions + warps * A * kWarpLanes) + lane * stride;
-  real* nodes = normals + kWarpLanes * stride;
+  real* wind = reinterpret_cast<real*>(positions + warps * A * kWarpLanes) + lane * stride;
+  real* const normals_even = wind;  // normals of even steps, then of odd ones (double buffer)
+  real* const normals_odd = wind + kWarpLanes * stride;
+  real* nodes = wind + 2 * kWarpLanes * stride;
   const real* wind_u = rows > 0 ? nodes : nullptr;
   const real* wind_v = rows > 0 ? nodes + rows / 2 : nullptr;
   const SeparationMinima planning = planning_minima(pv.model.separation);
@@ -132,23 +134,54 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
         landed_before[a] = false;
         follow[a].steps = track + (i < n ? i : 0) * h;
       }
-      for (int k = 0; k < h; ++k) {
-        // The sample's realisation for this step: rollout_sample's wind_step, spread over
-        // the particle's warps (pairs, then rows).
-        if (active) {
-          for (int p = slot; p < pairs; p += warps) {
-            rng.normal_pair_at(static_cast<std::uint32_t>(k * pairs + p), normals[2 * p], normals[2 * p + 1]);
-          }
+      // Each predicted step k takes two block barriers: phase P(k) updates the realisation's
+      // rows for step k, draws the normals of step k + 1 (double-buffered) and checks the
+      // separation of step k - 1; phase Q(k) steps the aircraft and publishes positions.
+      // Separation marks are not unary, so checking step k - 1 after P's barrier rather than
+      // before step k changes nothing a step reads; feasible_steps keeps its order because
+      // P(k) notes step k - 1 before Q(k) can note step k.
+      bool checks[A];
+      auto draw_normals = [&](int step) {
+        if (!active || step >= h) return;
+        real* into = step % 2 == 0 ? normals_even : normals_odd;
+        for (int p = slot; p < pairs; p += warps) {
+          rng.normal_pair_at(static_cast<std::uint32_t>(step * pairs + p), into[2 * p], into[2 * p + 1]);
         }
-        __syncthreads();
+      };
+      auto check_separation = [&](int step) {
+        for (int a = 0; a < A; ++a) {
+          if (checks[a]) {
+            const int i = slot + a * warps;
+            bool lost = false;  // non-short-circuit operators and one note: no branches in the loop
+            for (int j = 0; j < n; ++j) {
+              const float4 o = positions[j * kWarpLanes + lane];
+              AircraftState other;
+              other.x_m = o.x;
+              other.y_m = o.y;
+              other.z_m = o.z;
+              lost = lost | ((j != i) & (o.w != 0.0f) & !separated(planning, s[a], other));
+            }
+            if (lost) note_violations(out[a], kViolSeparation, step);
+          }
+          if (out[a].landed_step != 0) landed_before[a] = true;
+        }
+      };
+      draw_normals(0);
+      __syncthreads();
+      for (int k = 0; k < h; ++k) {
+        // P(k): the realisation for this step (rollout_sample's wind_step, spread over the
+        // particle's warps), the next step's normals, the previous step's separation.
         if (active) {
           for (int r = slot; r < rows; r += warps) {
-            nodes[r] = wind_row_value(pv.wind, k == 0, r, normals, k == 0 ? 0.0f : nodes[r]);
+            nodes[r] = wind_row_value(pv.wind, k == 0, r, k % 2 == 0 ? normals_even : normals_odd,
+                                      k == 0 ? 0.0f : nodes[r]);
           }
         }
+        draw_normals(k + 1);
+        if (k > 0) check_separation(k - 1);
         __syncthreads();
+        // Q(k): every aircraft's step in this realisation.
         const real t_s = pv.start_time_s + static_cast<real>(k) * dt;
-        bool checks[A];
         for (int a = 0; a < A; ++a) {
           const int i = slot + a * warps;
           if (mine[a]) {
@@ -159,26 +192,8 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
           positions[i * kWarpLanes + lane] = make_float4(s[a].x_m, s[a].y_m, s[a].z_m, checks[a] ? 1.0f : 0.0f);
         }
         __syncthreads();
-        // Binary constraints among the aircraft still flying at this step. Non-short-circuit
-        // operators and one note after the loop keep the loop free of branches.
-        for (int a = 0; a < A; ++a) {
-          if (!checks[a]) continue;
-          const int i = slot + a * warps;
-          bool lost = false;
-          for (int j = 0; j < n; ++j) {
-            const float4 o = positions[j * kWarpLanes + lane];
-            AircraftState other;
-            other.x_m = o.x;
-            other.y_m = o.y;
-            other.z_m = o.z;
-            lost = lost | ((j != i) & (o.w != 0.0f) & !separated(planning, s[a], other));
-          }
-          if (lost) note_violations(out[a], kViolSeparation, k);
-        }
-        for (int a = 0; a < A; ++a) {
-          if (out[a].landed_step != 0) landed_before[a] = true;
-        }
       }
+      check_separation(h - 1);
       for (int a = 0; a < A; ++a) {
         if (!mine[a]) continue;
         const real total = rollout_aircraft_costs(pv, slot + a * warps, sums[a]).total;
