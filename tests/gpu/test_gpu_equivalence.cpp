@@ -111,10 +111,11 @@ SmcProblem fleet(int arrivals, int departures) {
 // resident warps per SM, each block taking several particles in turn.
 class GpuWeights : public ::testing::TestWithParam<std::tuple<int, int, int>> {};
 
-TEST_P(GpuWeights, MatchTheCpuForTheSameControlsAndRandomNumbers) {
-  SKIP_WITHOUT_GPU();
-  const auto [arrivals, departures, warps_per_sm] = GetParam();
-  const SmcProblem p = fleet(arrivals, departures);
+/// Both backends evaluate the very same controls with the same disturbances for two
+/// iterations: at least 99.9 % of the feasibility flags agree and every log-weight that is
+/// finite on both agrees to 1e-4 relative. `separation_fraction` gets the fraction of the
+/// first iteration's (particle, aircraft) nominal rollouts that lose separation (CPU).
+void expect_weights_match(const SmcProblem& p, int warps_per_sm, double* separation_fraction) {
   SmcSettings s;
   s.particles = p.n_aircraft() > 32 ? 1024 : 4096;
   s.iterations = 3;
@@ -122,7 +123,8 @@ TEST_P(GpuWeights, MatchTheCpuForTheSameControlsAndRandomNumbers) {
   gpu::CudaBackendSettings g;
   g.evaluate_warps_per_sm = warps_per_sm;
   gpu::CudaBackend gpu_backend(g);
-  ASSERT_TRUE(gpu_backend.status().ok) << gpu_backend.status().reason;
+  EXPECT_TRUE(gpu_backend.status().ok) << gpu_backend.status().reason;
+  if (!gpu_backend.status().ok) return;
   ASSERT_TRUE(cpu.load(p, s, 3, {}, {}).ok);
   ASSERT_TRUE(gpu_backend.load(p, s, 3, {}, {}).ok);
   // Initial controls come from the same streams: equal to float rounding.
@@ -156,9 +158,44 @@ TEST_P(GpuWeights, MatchTheCpuForTheSameControlsAndRandomNumbers) {
     }
     EXPECT_GE(static_cast<double>(agree), 0.999 * clw.size()) << "iteration " << iteration;
     EXPECT_GT(feasible, clw.size() / 20) << "too few feasible weights to compare";
+    if (iteration == 1) {
+      std::vector<RolloutAircraft> out(static_cast<std::size_t>(p.n_aircraft()));
+      std::size_t lost = 0;
+      const std::size_t stride = static_cast<std::size_t>(p.n_aircraft() * p.model.horizon);
+      for (int l = 0; l < s.particles; ++l) {
+        rollout_sample(p.view(), cpu.controls().data() + static_cast<std::size_t>(l) * stride, nullptr, out.data());
+        for (const RolloutAircraft& o : out) lost += (o.violations & kViolSeparation) != 0;
+      }
+      *separation_fraction = static_cast<double>(lost) / static_cast<double>(clw.size());
+    }
     EXPECT_EQ(close, both) << "iteration " << iteration << ": " << (both - close) << " of " << both << " differ";
     ASSERT_TRUE(cpu.resample_and_perturb(iteration).ok);
   }
+}
+
+TEST_P(GpuWeights, MatchTheCpuForTheSameControlsAndRandomNumbers) {
+  SKIP_WITHOUT_GPU();
+  const auto [arrivals, departures, warps_per_sm] = GetParam();
+  double lost = 0.0;
+  expect_weights_match(fleet(arrivals, departures), warps_per_sm, &lost);
+}
+
+// Each departure with a twin straight above it, 280 m higher (inside the 1,000 ft minimum):
+// random climb controls open the gap in some particles and not others, so the separation
+// checks decide many weights, and both backends must decide them alike.
+TEST(GpuWeights, MatchTheCpuWhereSeparationDecides) {
+  SKIP_WITHOUT_GPU();
+  SmcProblem p = fleet(2, 3);
+  for (int d = 0; d < 3; ++d) {
+    AircraftTask twin = p.tasks[static_cast<std::size_t>(2 + d)];
+    twin.initial.z_m += 280.0f;
+    p.tasks.push_back(twin);
+  }
+  prepare_tasks(p);
+  double lost = 0.0;
+  expect_weights_match(p, 0, &lost);
+  EXPECT_GT(lost, 0.1) << "too few separation losses to test the checks";
+  EXPECT_LT(lost, 0.7) << "separation lost nearly everywhere: the checks decide nothing";
 }
 
 INSTANTIATE_TEST_SUITE_P(Fleets, GpuWeights,
