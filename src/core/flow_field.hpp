@@ -40,7 +40,7 @@ TMA_HD inline FlowSample flow_sample(RunwayPoint p, real max_radius_m) {
   const bool bounded = max_radius_m > 0.0f && d2 > 2.0f * max_radius_m * std::fabs(p.y_m);
   if (!bounded) {
     // SPEC E4 and E5: chi_hat = 2 theta + pi, s = d |theta| / sin|theta|.
-    const real theta = std::atan2(p.y_m, p.x_m);
+    const real theta = fast_atan2(p.y_m, p.x_m);
     const real at = std::fabs(theta);
     real s = d;
     if (at > 1e-4f) {
@@ -70,7 +70,7 @@ TMA_HD inline FlowSample flow_sample(RunwayPoint p, real max_radius_m) {
   // from T - C round to O - C = (0, -side R), in [0, 2 pi).
   const real vx = p.x_m + tangent_len * ex;
   const real vy = p.y_m + tangent_len * ey - cy;
-  real sweep = std::atan2(vx, -side * vy);
+  real sweep = fast_atan2(vx, -side * vy);
   if (sweep < 0.0f) sweep += kTwoPi;
   // In the half plane each circle serves, the arc never wraps round: a tangent point just
   // past the threshold would need the aircraft on the other side of the axis. Only on the
@@ -78,7 +78,7 @@ TMA_HD inline FlowSample flow_sample(RunwayPoint p, real max_radius_m) {
   // rounding can put it past, adding a whole turn (2 pi R, 94 km) to the distance to go.
   // Such a sweep is 0.
   if (sweep > kTwoPi - kSweepRoundingRad) sweep = 0.0f;
-  return {std::atan2(ey, ex), tangent_len + r * sweep, d, p};
+  return {fast_atan2(ey, ex), tangent_len + r * sweep, d, p};
 }
 
 /// Flow-field heading in the local frame from a sample.
@@ -103,7 +103,7 @@ TMA_HD inline real flow_distance_to_go_m(RunwayPoint p, real max_radius_m) {
 
 /// Glide angle to the threshold along the field line: beta = atan2(z, s) (SPEC E5).
 TMA_HD inline real flow_glide_angle(RunwayPoint p, real max_radius_m, real z_m) {
-  return std::atan2(z_m, flow_distance_to_go_m(p, max_radius_m));
+  return fast_atan2(z_m, flow_distance_to_go_m(p, max_radius_m));
 }
 
 } // namespace tma

@@ -18,8 +18,8 @@ namespace tma {
 TMA_HD inline bool in_landing_envelope(const LandingEnvelope& env, const RunwayFrame& f, const FlowSample& flow,
                                        const AircraftState& s) {
   if (flow.direct_m > env.radius_m) return false;
-  if (std::fabs(std::atan2(flow.at.y_m, flow.at.x_m)) > env.cone_rad) return false;
-  if (std::fabs(std::atan2(s.z_m, flow.distance_m) - env.glide_rad) > env.glide_tol_rad) return false;
+  if (std::fabs(fast_atan2(flow.at.y_m, flow.at.x_m)) > env.cone_rad) return false;
+  if (std::fabs(fast_atan2(s.z_m, flow.distance_m) - env.glide_rad) > env.glide_tol_rad) return false;
   if (std::fabs(wrap_pi(to_runway_heading(f, s.chi_rad) - kPi)) > env.cone_rad) return false;
   return s.tas_mps <= env.tas_max_mps;
 }

@@ -1,6 +1,7 @@
 tma_add_test(test_core
   SOURCES
     test_air_track.cpp
+    test_angles.cpp
     test_constraints.cpp
     test_costs.cpp
     test_determinism.cpp

@@ -12,7 +12,7 @@ namespace tma {
 
 /// @param desired_bearing_rad desired bearing from the ARP, model convention (CCW from east)
 TMA_HD inline real departure_bearing_score(real x_m, real y_m, real desired_bearing_rad) {
-  const real bearing = std::atan2(y_m, x_m);
+  const real bearing = fast_atan2(y_m, x_m);
   return 1.0f - std::fabs(wrap_pi(bearing - desired_bearing_rad)) / kPi;
 }
 

@@ -4,6 +4,7 @@
 /// beta_f (report term E with SPEC E5), scaled by a stated angle (SPEC E8, default 10 deg).
 #include <cmath>
 
+#include "../angles.hpp"
 #include "../flow_field.hpp"
 #include "../hd.hpp"
 
@@ -11,7 +12,7 @@ namespace tma {
 
 /// From the flow sample at the aircraft's position (computed once per step).
 TMA_HD inline real descent_angle_score(const FlowSample& flow, real z_m, real glide_rad, real scale_rad) {
-  const real beta = std::atan2(z_m, flow.distance_m);
+  const real beta = fast_atan2(z_m, flow.distance_m);
   const real j = 1.0f - std::fabs(beta - glide_rad) / scale_rad;
   return j < 0.0f ? 0.0f : j;  // beyond the scale every angle is equally bad
 }
