@@ -1,5 +1,6 @@
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 add_executable(tma-bench main.cpp)
 target_compile_options(tma-bench PRIVATE ${TMA_WARNINGS})
 target_compile_definitions(tma-bench PRIVATE TMA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(tma-bench PRIVATE tma_core tma_adapters_config tma_backends CLI11::CLI11)
+target_link_libraries(tma-bench PRIVATE tma_core tma_adapters_config tma_backends CLI11::CLI11 nlohmann_json::nlohmann_json)

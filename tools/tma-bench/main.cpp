@@ -2,6 +2,7 @@
 /// scenario for several aircraft counts N and particle counts L, on the CPU and the GPU in
 /// the same run; print a table, write JSON; sweep the rollout kernel's block size.
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -37,16 +38,6 @@ struct Row {
   double ratio = 0;  ///< GPU aircraft-steps/s over CPU's, same N and L
   std::string failure;  ///< why the backend stopped (empty: every update ran)
 };
-
-/// A JSON string literal.
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 
 SmcProblem make_problem(const config::ScenarioConfig& sc, const ModelSettings& model, int n) {
   SmcProblem p;
@@ -117,31 +108,34 @@ void print(const std::vector<Row>& rows, std::ostream& out) {
   }
 }
 
+nlohmann::json row_json(const Row& r) {
+  return {{"backend", r.backend},
+          {"aircraft", r.aircraft},
+          {"particles", r.particles},
+          {"iterations_asked", r.iterations_asked},
+          {"block", r.block},
+          {"warps_per_sm", r.warps_per_sm},
+          {"median_ms", r.median_ms},
+          {"iterations_done", r.iterations_done},
+          {"rollouts", r.rollouts},
+          {"rollouts_per_s", r.rollouts_per_s},
+          {"aircraft_steps_per_s", r.aircraft_steps_per_s},
+          {"gpu_over_cpu", r.ratio},
+          {"failure", r.failure}};
+}
+
 void write_json(const std::string& path, const std::string& device, const std::vector<Row>& rows,
                 const std::vector<Row>& sweep, const std::vector<Row>& warp_sweep) {
-  std::ofstream f(path);
-  auto dump = [&](const std::vector<Row>& rs) {
-    f << "[\n";
-    for (std::size_t i = 0; i < rs.size(); ++i) {
-      const Row& r = rs[i];
-      f << "    {\"backend\": \"" << r.backend << "\", \"aircraft\": " << r.aircraft << ", \"particles\": " << r.particles
-        << ", \"iterations_asked\": " << r.iterations_asked << ", \"block\": " << r.block
-        << ", \"warps_per_sm\": " << r.warps_per_sm
-        << ", \"median_ms\": " << r.median_ms << ", \"iterations_done\": " << r.iterations_done
-        << ", \"rollouts\": " << r.rollouts << ", \"rollouts_per_s\": " << r.rollouts_per_s
-        << ", \"aircraft_steps_per_s\": " << r.aircraft_steps_per_s << ", \"gpu_over_cpu\": " << r.ratio
-        << ", \"failure\": " << json_string(r.failure) << "}"
-        << (i + 1 < rs.size() ? "," : "") << "\n";
-    }
-    f << "  ]";
+  auto list = [](const std::vector<Row>& rs) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const Row& r : rs) a.push_back(row_json(r));
+    return a;
   };
-  f << "{\n  \"device\": \"" << device << "\",\n  \"rows\": ";
-  dump(rows);
-  f << ",\n  \"block_sweep\": ";
-  dump(sweep);
-  f << ",\n  \"warps_per_sm_sweep\": ";
-  dump(warp_sweep);
-  f << "\n}\n";
+  const nlohmann::json j = {{"device", device},
+                            {"rows", list(rows)},
+                            {"block_sweep", list(sweep)},
+                            {"warps_per_sm_sweep", list(warp_sweep)}};
+  std::ofstream(path) << j.dump(2) << "\n";
 }
 
 }  // namespace
