@@ -100,8 +100,21 @@ class RngStream {
   /// turn.
   TMA_HD void normal_pair_at(std::uint32_t pair, real& first, real& second) const {
     const Philox4x32 b = block(pair / 2);
-    const int w = 2 * static_cast<int>(pair % 2);
-    box_muller(uniform_from_bits(b.v[w]), uniform_from_bits(b.v[w + 1]), first, second);
+    const bool odd = pair % 2 != 0;  // selects, not b.v[2 * (pair % 2)]: that would put b in memory on the GPU
+    box_muller(uniform_from_bits(odd ? b.v[2] : b.v[0]), uniform_from_bits(odd ? b.v[3] : b.v[1]), first, second);
+  }
+
+  /// Pairs 2i and 2i + 1 at once (values 4i to 4i + 3 of normal() on a fresh stream, into
+  /// out[0..3]): all four words of block i, where normal_pair_at uses two of them.
+  TMA_HD void normal_quad_at(std::uint32_t i, real* out) const {
+    const Philox4x32 b = block(i);
+    real n0, n1, n2, n3;  // in registers, then stored: `out` may be shared memory
+    box_muller(uniform_from_bits(b.v[0]), uniform_from_bits(b.v[1]), n0, n1);
+    box_muller(uniform_from_bits(b.v[2]), uniform_from_bits(b.v[3]), n2, n3);
+    out[0] = n0;
+    out[1] = n1;
+    out[2] = n2;
+    out[3] = n3;
   }
 
  private:

@@ -15,8 +15,11 @@ TMA_HD inline bool separated(const SeparationMinima& m, const AircraftState& a,
                              const AircraftState& b) {
   const real dx = a.x_m - b.x_m;
   const real dy = a.y_m - b.y_m;
-  return dx * dx + dy * dy >= m.horizontal_m * m.horizontal_m ||
-         std::fabs(a.z_m - b.z_m) >= m.vertical_m;
+  // Both tests, joined by a bitwise or: the GPU's inner separation loop then compiles to
+  // predicates, not branches (the result is the same as with ||).
+  const bool horizontally = dx * dx + dy * dy >= m.horizontal_m * m.horizontal_m;
+  const bool vertically = std::fabs(a.z_m - b.z_m) >= m.vertical_m;
+  return horizontally | vertically;
 }
 
 /// The minima the optimiser plans with: the horizontal minimum plus the planning buffer.

@@ -34,22 +34,62 @@ TMA_HD inline int wind_normals_per_step(const WindModel& m) {
 /// v_mps[r - nodes].
 TMA_HD inline int wind_rows(const WindModel& m) { return wind_normals_per_step(m); }
 
+/// Node of row r (u rows first, then v rows).
+TMA_HD inline int wind_row_node(const WindModel& m, int r) {
+  const int n = wind_grid_size(m.grid);
+  return r < n ? r : r - n;  // r < 2n; a compare, not an integer division
+}
+
+/// Offset of row `node` in a packed lower triangle (row i holds i + 1 entries).
+TMA_HD inline int wind_triangle_offset(int node) { return node * (node + 1) / 2; }
+
 /// New value of row r from its current value and this step's normals (wind_normals_per_step
-/// of them, in draw order). Correlated: one row of W(0) = Q-hat v(0) on the first step and
-/// of W(k+1) = a W(k) + Q v(k+1) after, Q lower triangular (row-major, n x n), u and v
-/// independent; IidGaussian: a fresh independent draw. Each row reads only its own current
-/// value, so the rows of a step can be updated in any order or in parallel.
+/// of them, in draw order), with `factor_row` the row of the factor this step uses: row
+/// wind_row_node(r) of Q-hat on the first step, of Q after (the first node + 1 entries are
+/// read, so a full row-major row and a packed triangle's row serve alike). Correlated: one
+/// row of W(0) = Q-hat v(0) on the first step and of W(k+1) = a W(k) + Q v(k+1) after, Q lower
+/// triangular, u and v independent; IidGaussian: a fresh independent draw (factor_row unused).
+/// Each row reads only its own current value, so the rows of a step can be updated in any
+/// order or in parallel.
+TMA_HD inline real wind_row_value_from(const WindModel& m, bool first_step, int r, const real* normals,
+                                       real current, const real* factor_row) {
+  if (m.kind == WindKind::IidGaussian) return m.iid_sigma_mps * normals[r];
+  const int node = wind_row_node(m, r);
+  const real* v = normals + (r - node);  // v_X or v_Y: the component's first normal
+  real acc = first_step ? 0.0f : m.a * current;
+  for (int j = 0; j <= node; ++j) acc += factor_row[j] * v[j];
+  return acc;
+}
+
+/// wind_row_value_from with the factor's row in the model's row-major n x n arrays.
 TMA_HD inline real wind_row_value(const WindModel& m, bool first_step, int r, const real* normals,
                                   real current) {
-  if (m.kind == WindKind::IidGaussian) return m.iid_sigma_mps * normals[r];
   const int n = wind_grid_size(m.grid);
-  const int component = r < n ? 0 : 1;  // r < 2n; a compare, not an integer division
-  const int node = r - component * n;
-  const real* row = (first_step ? m.q0 : m.q) + node * n;
-  const real* v = normals + component * n;
-  real acc = first_step ? 0.0f : m.a * current;
-  for (int j = 0; j <= node; ++j) acc += row[j] * v[j];
-  return acc;
+  const real* factor = first_step ? m.q0 : m.q;
+  const real* row = m.kind == WindKind::Correlated ? factor + wind_row_node(m, r) * n : nullptr;
+  return wind_row_value_from(m, first_step, r, normals, current, row);
+}
+
+/// Philox blocks' worth of a step's normals ("quads", two pairs each): step k's normals are
+/// pairs k * pairs .. k * pairs + pairs - 1 of the stream, pairs = wind_normals_per_step / 2.
+TMA_HD inline int wind_quads_per_step(const WindModel& m) { return (wind_normals_per_step(m) / 2 + 1) / 2; }
+
+/// Draws quad q of step k (pairs 2q and 2q + 1 of the step, the second only if the step
+/// has it) into normals[4q ..], as RngStream::normal() would return them in turn: from one
+/// Philox block when the step starts on an even pair, else pair by pair. The GPU's warps
+/// each draw some quads of a step; the quads of a step may be drawn in any order.
+TMA_HD inline void wind_draw_quad(const WindModel& m, const RngStream& rng, int k, int q, real* normals) {
+  const int pairs = wind_normals_per_step(m) / 2;
+  const std::uint32_t first_pair = static_cast<std::uint32_t>(k * pairs);
+  const int p = 2 * q;
+  if (first_pair % 2 == 0 && p + 1 < pairs) {
+    rng.normal_quad_at((first_pair + static_cast<std::uint32_t>(p)) / 2, normals + 2 * p);
+    return;
+  }
+  rng.normal_pair_at(first_pair + static_cast<std::uint32_t>(p), normals[2 * p], normals[2 * p + 1]);
+  if (p + 1 < pairs) {
+    rng.normal_pair_at(first_pair + static_cast<std::uint32_t>(p + 1), normals[2 * p + 2], normals[2 * p + 3]);
+  }
 }
 
 /// One step of the realisation: draws the step's normals from the caller's stream in order,

@@ -52,10 +52,15 @@ TMA_HD inline GridStencil wind_grid_stencil(const WindGrid& g, real x_m, real y_
   const AxisCell cx = wind_axis_cell(g.nx, g.x0_m, g.dx_m, x_m);
   const AxisCell cy = wind_axis_cell(g.ny, g.y0_m, g.dy_m, y_m);
   const AxisCell cz = wind_axis_cell(g.nz, g.z0_m, g.dz_m, z_m);
+  // Corner indices as the lower corner's plus a step per axis (0 along a one-node axis):
+  // the same indices as wind_grid_index of each corner, for a few adds instead of eight
+  // index products.
+  const int base = wind_grid_index(g, cx.i0, cy.i0, cz.i0);
+  const int step_x = cx.i1 - cx.i0, step_y = (cy.i1 - cy.i0) * g.nx, step_z = (cz.i1 - cz.i0) * g.nx * g.ny;
   GridStencil st;
   for (int corner = 0; corner < 8; ++corner) {
     const bool hx = (corner & 1) != 0, hy = (corner & 2) != 0, hz = (corner & 4) != 0;
-    st.index[corner] = wind_grid_index(g, hx ? cx.i1 : cx.i0, hy ? cy.i1 : cy.i0, hz ? cz.i1 : cz.i0);
+    st.index[corner] = base + (hx ? step_x : 0) + (hy ? step_y : 0) + (hz ? step_z : 0);
     st.weight[corner] = (hx ? cx.t : 1.0f - cx.t) * (hy ? cy.t : 1.0f - cy.t) * (hz ? cz.t : 1.0f - cz.t);
   }
   return st;

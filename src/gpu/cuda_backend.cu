@@ -346,7 +346,7 @@ BackendStatus launch_rollouts(int grid, const RolloutLayout& layout, const Probl
                   "rollout kernel shared memory (wind grid or fleet too large for one block?)"));
   }
   rollout_kernel<A><<<grid, layout.threads_per_block, layout.shared_bytes>>>(
-      view, controls, trig, tracks, particles, seed, update, iteration, samples, log_w, survival);
+      view, layout, controls, trig, tracks, particles, seed, update, iteration, samples, log_w, survival);
   return check(cudaGetLastError(), "rollout_kernel launch");
 }
 

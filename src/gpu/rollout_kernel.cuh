@@ -54,6 +54,15 @@ __host__ __device__ inline int shared_float4_per_particle(const WindModel& m, in
   return slots * kWarpLanes + (3 * kWarpLanes * wind_stride_floats(m) + 3) / 4;
 }
 
+/// Shared memory of the block's copy of the correlated field's factors, in float4: Q-hat
+/// then Q as packed lower triangles (wind_triangle_offset). Every row update reads them,
+/// and from shared memory all 32 lanes of a warp read the same word at once.
+__host__ __device__ inline int shared_float4_for_factors(const WindModel& m) {
+  if (m.kind != WindKind::Correlated) return 0;
+  const int n = wind_grid_size(m.grid);
+  return (2 * wind_triangle_offset(n) + 3) / 4;
+}
+
 /// The layout for n aircraft with about `block_size` threads per block and at most
 /// `max_shared_bytes` of shared memory per block; particles_per_block is 0 when not even one
 /// particle fits (a wind grid too large for the device).
@@ -67,30 +76,49 @@ inline RolloutLayout rollout_layout(int n_aircraft, int block_size, const WindMo
   const int slots = l.warps_per_particle * l.aircraft_per_thread;
   const std::size_t particle_bytes = shared_float4_per_particle(wind, slots) * sizeof(float4);
   const int by_threads = threads / particle_threads > 1 ? threads / particle_threads : 1;
-  const int by_shared = static_cast<int>(max_shared_bytes / particle_bytes);
+  const std::size_t factor_bytes = shared_float4_for_factors(wind) * sizeof(float4);
+  const int by_shared =
+      max_shared_bytes > factor_bytes ? static_cast<int>((max_shared_bytes - factor_bytes) / particle_bytes) : 0;
   l.particles_per_block = by_threads < by_shared ? by_threads : by_shared;
   l.threads_per_block = l.particles_per_block * particle_threads;
-  l.shared_bytes = static_cast<std::size_t>(l.particles_per_block) * particle_bytes;
+  l.shared_bytes = factor_bytes + static_cast<std::size_t>(l.particles_per_block) * particle_bytes;
   l.particle_shared_bytes = particle_bytes;
   return l;
 }
 
 template <int A>
 __global__ void __launch_bounds__(kMaxRolloutThreads)
-    rollout_kernel(ProblemView pv, const Control* controls, const ControlTrig* trig, const AirTrackStep* tracks,
+    rollout_kernel(ProblemView pv, RolloutLayout layout, const Control* controls, const ControlTrig* trig, const AirTrackStep* tracks,
                    int particles, std::uint64_t seed, std::uint32_t update, int iteration, int samples, double* log_w,
                    double* survival) {
   extern __shared__ float4 shared[];
   const int n = pv.n_aircraft, h = pv.model.horizon;
-  const int warps = (n + A - 1) / A;  // per particle
-  const int particles_per_block = blockDim.x / (warps * kWarpLanes);
+  const int warps = layout.warps_per_particle;
+  const int particles_per_block = layout.particles_per_block;
   const int warp = threadIdx.x / kWarpLanes, lane = threadIdx.x % kWarpLanes;
   const int local = warp / warps;  // particle within the block
   const int slot = warp % warps;   // aircraft slot + a * warps
   const int rows = wind_rows(pv.wind);
-  const int pairs = rows / 2;  // normals come in Box-Muller pairs; a step draws an even count
+  const int quads = wind_quads_per_step(pv.wind);
   const int stride = wind_stride_floats(pv.wind);
-  float4* positions = shared + local * shared_float4_per_particle(pv.wind, warps * A);
+  // The factors' triangles, copied once per block (every row update reads them).
+  real* const factors = reinterpret_cast<real*>(shared);
+  const bool correlated = pv.wind.kind == WindKind::Correlated;
+  const int triangle = correlated ? wind_triangle_offset(wind_grid_size(pv.wind.grid)) : 0;
+  if (correlated) {  // read first after the first block barrier below
+    const int n_grid = wind_grid_size(pv.wind.grid);
+    for (int node = 0; node < n_grid; ++node) {
+      const int at = wind_triangle_offset(node);
+      for (int j = threadIdx.x; j <= node; j += blockDim.x) {
+        factors[at + j] = pv.wind.q0[node * n_grid + j];
+        factors[triangle + at + j] = pv.wind.q[node * n_grid + j];
+      }
+    }
+  }
+  const real* const factor_first = factors;            // Q-hat
+  const real* const factor_next = factors + triangle;  // Q
+  float4* positions = shared + shared_float4_for_factors(pv.wind) +
+                      local * shared_float4_per_particle(pv.wind, warps * A);
   real* wind = reinterpret_cast<real*>(positions + warps * A * kWarpLanes) + lane * stride;
   real* const normals_even = wind;  // normals of even steps, then of odd ones (double buffer)
   real* const normals_odd = wind + kWarpLanes * stride;
@@ -141,12 +169,11 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
       // before step k changes nothing a step reads; feasible_steps keeps its order because
       // P(k) notes step k - 1 before Q(k) can note step k.
       bool checks[A];
+      // Quads (wind_draw_quad) go to the last warps first: they update fewer rows.
       auto draw_normals = [&](int step) {
         if (!active || step >= h) return;
         real* into = step % 2 == 0 ? normals_even : normals_odd;
-        for (int p = slot; p < pairs; p += warps) {
-          rng.normal_pair_at(static_cast<std::uint32_t>(step * pairs + p), into[2 * p], into[2 * p + 1]);
-        }
+        for (int q = warps - 1 - slot; q < quads; q += warps) wind_draw_quad(pv.wind, rng, step, q, into);
       };
       auto check_separation = [&](int step) {
         for (int a = 0; a < A; ++a) {
@@ -172,9 +199,11 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
         // P(k): the realisation for this step (rollout_sample's wind_step, spread over the
         // particle's warps), the next step's normals, the previous step's separation.
         if (active) {
+          const real* factor = k == 0 ? factor_first : factor_next;
           for (int r = slot; r < rows; r += warps) {
-            nodes[r] = wind_row_value(pv.wind, k == 0, r, k % 2 == 0 ? normals_even : normals_odd,
-                                      k == 0 ? 0.0f : nodes[r]);
+            const real* row = correlated ? factor + wind_triangle_offset(wind_row_node(pv.wind, r)) : nullptr;
+            nodes[r] = wind_row_value_from(pv.wind, k == 0, r, k % 2 == 0 ? normals_even : normals_odd,
+                                           k == 0 ? 0.0f : nodes[r], row);
           }
         }
         draw_normals(k + 1);

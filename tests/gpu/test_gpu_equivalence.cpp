@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 #include <tuple>
 
 #include "core/cpu_backend.hpp"
@@ -75,7 +76,7 @@ TEST(GpuModel, EveryModelFunctionMatchesTheCpu) {
   EXPECT_LE(envelope_mismatch, 2);
 }
 
-SmcProblem fleet(int arrivals, int departures) {
+SmcProblem fleet(int arrivals, int departures, const WindGridSettings& grid = WindGridSettings{}) {
   SmcProblem p;
   p.perf = {a320_performance()};
   Airport ap;
@@ -87,6 +88,7 @@ SmcProblem fleet(int arrivals, int departures) {
   w.kind = WindKind::Correlated;
   w.correlation.time_scale_s = 30;  // short scales: a field that really varies
   w.correlation.beta_per_m = 1e-4f;
+  w.grid = grid;
   p.wind = WindField(w, p.model);
   for (int i = 0; i < arrivals; ++i) {
     AircraftTask t;
@@ -196,6 +198,18 @@ TEST(GpuWeights, MatchTheCpuWhereSeparationDecides) {
   expect_weights_match(p, 0, &lost);
   EXPECT_GT(lost, 0.1) << "too few separation losses to test the checks";
   EXPECT_LT(lost, 0.7) << "separation lost nearly everywhere: the checks decide nothing";
+}
+
+// Wind grids other than the default 2 x 2 x 2: 3 x 3 x 1 has 9 nodes, so every other step's
+// normals start on an odd pair of the stream and are drawn pair by pair (wind_draw_quad);
+// 4 x 4 x 4 is the largest grid, whose factors take 16 KB of the block's shared memory.
+TEST(GpuWeights, MatchTheCpuOnOddAndLargestWindGrids) {
+  SKIP_WITHOUT_GPU();
+  for (const WindGridSettings& grid : {WindGridSettings{3, 3, 1}, WindGridSettings{4, 4, 4}}) {
+    SCOPED_TRACE("grid " + std::to_string(grid.nx) + " x " + std::to_string(grid.ny) + " x " + std::to_string(grid.nz));
+    double lost = 0.0;
+    expect_weights_match(fleet(4, 3, grid), 0, &lost);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Fleets, GpuWeights,

@@ -97,30 +97,47 @@ TEST(WindRollout, ACopiedProblemOwnsItsWind) {
   EXPECT_NE(after.back().x_m, nominal.back().x_m);  // the wind did blow
 }
 
-// The GPU's rollout kernel spreads one realisation over a sample's lanes: lane l draws normal
-// pairs l, l + lanes, ... by counter and updates rows l, l + lanes, ... . Drawn that way here
-// (pairs and rows visited backwards, as no single lane would), every step's node values equal
-// wind_begin / wind_advance's exactly, for the correlated grid and the i.i.d. field.
-TEST(WindRollout, RealisationDrawnByCounterAndRowIsTheSequentialOneBitForBit) {
+// The GPU's rollout kernel spreads one realisation over a particle's warps: each draws some
+// quads of a step's normals (wind_draw_quad: a Philox block for two pairs where it can, pair
+// by pair where the step starts on an odd pair) and updates some rows from a packed lower
+// triangle of each factor. Drawn that way here (quads and rows visited backwards, as no
+// single warp would), every step's node values equal wind_begin / wind_advance's exactly: for
+// the correlated grid of 18 nodes, one of 9 (odd: every other step starts on an odd pair) and
+// the i.i.d. field.
+TEST(WindRollout, RealisationDrawnByQuadAndRowIsTheSequentialOneBitForBit) {
   WindSettings iid = test::short_scale_wind();
   iid.kind = WindKind::IidGaussian;
-  for (const WindSettings& settings : {test::short_scale_wind(), iid}) {
+  WindSettings odd = test::short_scale_wind();
+  odd.grid.nz = 1;
+  for (const WindSettings& settings : {test::short_scale_wind(), odd, iid}) {
     const WindField field(settings, test::default_model());
     const WindModel m = field.view();
     RngStream sequential(7, RngPurpose::Disturbance, 3, 2, 11, 5);
     const RngStream by_counter(7, RngPurpose::Disturbance, 3, 2, 11, 5);
-    const int rows = wind_rows(m), pairs = wind_normals_per_step(m) / 2;
+    const int rows = wind_rows(m), n = rows / 2;
     ASSERT_GT(rows, 0);
+    // The factors as packed lower triangles, as the kernel keeps them in shared memory.
+    std::vector<real> q0_packed, q_packed;
+    if (m.kind == WindKind::Correlated) {
+      for (int node = 0; node < n; ++node) {
+        ASSERT_EQ(static_cast<int>(q0_packed.size()), wind_triangle_offset(node));
+        for (int j = 0; j <= node; ++j) {
+          q0_packed.push_back(m.q0[node * n + j]);
+          q_packed.push_back(m.q[node * n + j]);
+        }
+      }
+    }
     WindState expect;
     std::vector<real> normals(static_cast<std::size_t>(rows)), nodes(static_cast<std::size_t>(rows), 0.0f);
     for (int k = 0; k < 6; ++k) {
       if (k == 0) wind_begin(m, sequential, expect);
       else wind_advance(m, sequential, expect);
-      for (int p = pairs - 1; p >= 0; --p) {
-        by_counter.normal_pair_at(static_cast<std::uint32_t>(k * pairs + p), normals[2 * p], normals[2 * p + 1]);
+      for (int q = wind_quads_per_step(m) - 1; q >= 0; --q) wind_draw_quad(m, by_counter, k, q, normals.data());
+      for (int r = rows - 1; r >= 0; --r) {
+        const std::vector<real>& factor = k == 0 ? q0_packed : q_packed;
+        const real* row = factor.empty() ? nullptr : factor.data() + wind_triangle_offset(wind_row_node(m, r));
+        nodes[r] = wind_row_value_from(m, k == 0, r, normals.data(), nodes[r], row);
       }
-      for (int r = rows - 1; r >= 0; --r) nodes[r] = wind_row_value(m, k == 0, r, normals.data(), nodes[r]);
-      const int n = rows / 2;
       for (int r = 0; r < n; ++r) {
         ASSERT_EQ(nodes[r], expect.u_mps[r]) << "step " << k << " node " << r;
         ASSERT_EQ(nodes[n + r], expect.v_mps[r]) << "step " << k << " node " << r;
