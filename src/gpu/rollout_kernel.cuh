@@ -48,11 +48,17 @@ struct RolloutLayout {
 /// rows, plus one so that the 32 samples of a warp fall in different banks (an odd stride).
 __host__ __device__ inline int wind_stride_floats(const WindModel& m) { return wind_rows(m) + 1; }
 
-/// Shared memory of one particle, in float4: positions [aircraft slot][lane], then two
-/// buffers of normals (this step's, the next's) and the rows of each lane's sample.
+/// Shared memory of one particle, in float4: positions [aircraft slot][lane], the
+/// separation marks [aircraft slot][lane] (one word each), then two buffers of normals
+/// (this step's, the next's) and the rows of each lane's sample.
 __host__ __device__ inline int shared_float4_per_particle(const WindModel& m, int slots) {
-  return slots * kWarpLanes + (3 * kWarpLanes * wind_stride_floats(m) + 3) / 4;
+  return slots * kWarpLanes + slots * kWarpLanes / 4 + (3 * kWarpLanes * wind_stride_floats(m) + 3) / 4;
 }
+
+/// Each pair of aircraft is checked once: aircraft i checks i + d (mod n) for d = 1 .. n / 2,
+/// except that for even n the pairs n / 2 apart are checked by the lower of the two.
+__host__ __device__ inline int separation_reach(int n) { return n / 2; }
+__host__ __device__ inline bool checks_pair_at(int n, int i, int d) { return 2 * d != n || i < d; }
 
 /// Shared memory of the block's copy of the correlated field's factors, in float4: Q-hat
 /// then Q as packed lower triangles (wind_triangle_offset). Every row update reads them,
@@ -119,7 +125,8 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
   const real* const factor_next = factors + triangle;  // Q
   float4* positions = shared + shared_float4_for_factors(pv.wind) +
                       local * shared_float4_per_particle(pv.wind, warps * A);
-  real* wind = reinterpret_cast<real*>(positions + warps * A * kWarpLanes) + lane * stride;
+  unsigned* const marks = reinterpret_cast<unsigned*>(positions + warps * A * kWarpLanes);
+  real* wind = reinterpret_cast<real*>(marks + warps * A * kWarpLanes) + lane * stride;
   real* const normals_even = wind;  // normals of even steps, then of odd ones (double buffer)
   real* const normals_odd = wind + kWarpLanes * stride;
   real* nodes = wind + 2 * kWarpLanes * stride;
@@ -164,10 +171,13 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
       }
       // Each predicted step k takes two block barriers: phase P(k) updates the realisation's
       // rows for step k, draws the normals of step k + 1 (double-buffered) and checks the
-      // separation of step k - 1; phase Q(k) steps the aircraft and publishes positions.
-      // Separation marks are not unary, so checking step k - 1 after P's barrier rather than
-      // before step k changes nothing a step reads; feasible_steps keeps its order because
-      // P(k) notes step k - 1 before Q(k) can note step k.
+      // separation of step k - 1; phase Q(k) notes the separation losses of step k - 1,
+      // then steps the aircraft and publishes positions. Each pair is checked once, by one
+      // of its two aircraft (checks_pair_at), which leaves a mark for the other: bit d - 1 of
+      // aircraft i's word says it lost separation with aircraft i + d. Separation marks are
+      // not unary, so checking step k - 1 after P's barrier rather than before step k changes
+      // nothing a step reads; feasible_steps keeps its order because Q(k) notes step k - 1
+      // before it steps to step k.
       bool checks[A];
       // Quads (wind_draw_quad) go to the last warps first: they update fewer rows.
       auto draw_normals = [&](int step) {
@@ -175,22 +185,38 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
         real* into = step % 2 == 0 ? normals_even : normals_odd;
         for (int q = warps - 1 - slot; q < quads; q += warps) wind_draw_quad(pv.wind, rng, step, q, into);
       };
-      auto check_separation = [&](int step) {
+      const int reach = separation_reach(n);
+      auto check_separation = [&]() {
         for (int a = 0; a < A; ++a) {
+          const int i = slot + a * warps;
+          if (i >= n) continue;
+          unsigned lost = 0;  // bit d - 1: with aircraft i + d; no branches in the loop
           if (checks[a]) {
-            const int i = slot + a * warps;
-            bool lost = false;  // non-short-circuit operators and one note: no branches in the loop
-            for (int j = 0; j < n; ++j) {
+            for (int d = 1; d <= reach; ++d) {
+              const int j = i + d < n ? i + d : i + d - n;
               const float4 o = positions[j * kWarpLanes + lane];
               AircraftState other;
               other.x_m = o.x;
               other.y_m = o.y;
               other.z_m = o.z;
-              lost = lost | ((j != i) & (o.w != 0.0f) & !separated(planning, s[a], other));
+              const bool pair_lost = (o.w != 0.0f) & !separated(planning, s[a], other) & checks_pair_at(n, i, d);
+              lost |= static_cast<unsigned>(pair_lost) << (d - 1);
             }
-            if (lost) note_violations(out[a], kViolSeparation, step);
           }
+          marks[i * kWarpLanes + lane] = lost;
           if (out[a].landed_step != 0) landed_before[a] = true;
+        }
+      };
+      auto note_separation = [&](int step) {  // after a barrier that follows check_separation
+        for (int a = 0; a < A; ++a) {
+          const int i = slot + a * warps;
+          if (!mine[a]) continue;
+          unsigned lost = marks[i * kWarpLanes + lane];  // pairs this aircraft checked
+          for (int d = 1; d <= reach; ++d) {             // pairs aircraft i - d checked
+            const int from = i - d >= 0 ? i - d : i - d + n;
+            lost |= (marks[from * kWarpLanes + lane] >> (d - 1)) & 1u;
+          }
+          if (lost != 0) note_violations(out[a], kViolSeparation, step);
         }
       };
       draw_normals(0);
@@ -207,9 +233,11 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
           }
         }
         draw_normals(k + 1);
-        if (k > 0) check_separation(k - 1);
+        if (k > 0) check_separation();  // of step k - 1: positions and flags as Q(k - 1) left them
         __syncthreads();
-        // Q(k): every aircraft's step in this realisation.
+        // Q(k): the separation losses of step k - 1, then every aircraft's step in this
+        // realisation.
+        if (k > 0) note_separation(k - 1);
         const real t_s = pv.start_time_s + static_cast<real>(k) * dt;
         for (int a = 0; a < A; ++a) {
           const int i = slot + a * warps;
@@ -222,7 +250,9 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
         }
         __syncthreads();
       }
-      check_separation(h - 1);
+      check_separation();
+      __syncthreads();
+      note_separation(h - 1);
       for (int a = 0; a < A; ++a) {
         if (!mine[a]) continue;
         const real total = rollout_aircraft_costs(pv, slot + a * warps, sums[a]).total;
