@@ -80,21 +80,18 @@ __global__ void init_controls_kernel(ProblemView pv, int particles, int warm_par
   }
 }
 
-/// control_trig of every particle's controls, once per iteration: the samples share them.
-__global__ void control_trig_kernel(const Control* controls, std::size_t count, ControlTrig* trig) {
-  const std::size_t at = static_cast<std::size_t>(blockIdx.x) * blockDim.x + threadIdx.x;
-  if (at < count) trig[at] = control_trig(controls[at]);
-}
-
-/// air_track of every (particle, aircraft), once per iteration: the samples share them.
-__global__ void air_track_kernel(ProblemView pv, const Control* controls, const ControlTrig* trig, int particles,
+/// control_trig and air_track of every (particle, aircraft), once per iteration: the
+/// samples share them. The trigonometry is stored for the rollouts that leave the track.
+__global__ void air_track_kernel(ProblemView pv, const Control* controls, int particles, ControlTrig* trig,
                                  AirTrackStep* tracks) {
   const int at = blockIdx.x * blockDim.x + threadIdx.x;
   const int n = pv.n_aircraft, h = pv.model.horizon;
   if (at >= particles * n) return;
   const int particle = at / n, i = at % n;
   const std::size_t base = static_cast<std::size_t>(particle) * n * h;
-  air_track(pv, i, controls + base, trig + base, tracks + base + static_cast<std::size_t>(i) * h);
+  const std::size_t own = base + static_cast<std::size_t>(i) * h;
+  for (int k = 0; k < h; ++k) trig[own + k] = control_trig(controls[own + k]);
+  air_track(pv, i, controls + base, trig + base, tracks + own);
 }
 
 /// One block finds the best particle by particle_rank (ties to the lowest index, as on
@@ -366,13 +363,10 @@ BackendStatus CudaBackend::evaluate(int iteration, int samples) {
     const int warps_per_block = layout.threads_per_block / kWarp;
     grid = std::min(grid, std::max(1, m.sm_count * m.cfg.evaluate_warps_per_sm / warps_per_block));
   }
-  const std::size_t count = m.controls.size();
   const int tpb = m.threads_per_particle_kernel;
-  control_trig_kernel<<<blocks_for(static_cast<int>(count), tpb), tpb>>>(m.controls.get(), count, m.trig.get());
-  TMA_TRY(check(cudaGetLastError(), "control_trig_kernel launch"));
   const int tracks_count = m.settings.particles * m.n;
-  air_track_kernel<<<blocks_for(tracks_count, tpb), tpb>>>(m.view, m.controls.get(), m.trig.get(),
-                                                           m.settings.particles, m.tracks.get());
+  air_track_kernel<<<blocks_for(tracks_count, tpb), tpb>>>(m.view, m.controls.get(), m.settings.particles,
+                                                           m.trig.get(), m.tracks.get());
   TMA_TRY(check(cudaGetLastError(), "air_track_kernel launch"));
   if (layout.aircraft_per_thread == 1) {
     TMA_TRY(launch_rollouts<1>(grid, layout, m.view, m.controls.get(), m.trig.get(), m.tracks.get(),
