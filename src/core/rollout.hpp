@@ -59,12 +59,21 @@ TMA_HD inline bool checks_separation(bool landed_before, const RolloutAircraft& 
   return !landed_before && !has_left_envelope(out);
 }
 
-/// Step k of a particle's wind-free track for one aircraft: the AirStep (dynamics.hpp) and
-/// the configuration it was computed in.
+/// Step k of a particle's wind-free track for one aircraft: the AirStep (dynamics.hpp), the
+/// configuration it was computed in, and the unary checks of the step (the control and the
+/// state after it), which read only the height, airspeed and mass: the wind does not
+/// change them.
 struct AirTrackStep {
   AirStep air;
   AeroConfig config;
+  unsigned envelope_violations;
 };
+
+/// UnaryViolation bits of predicted step k: control c and the state s after the step.
+TMA_HD inline unsigned step_envelope_violations(const ProblemView& pv, const PerformanceParams& perf, const Control& c,
+                                                const AircraftState& s) {
+  return check_control_envelope(pv.model.envelope, c) | check_state_envelope(pv.model.envelope, s, perf.oew_kg);
+}
 
 /// A sample's use of its particle's track (air_track): `steps` holds one AirTrackStep per
 /// predicted step. The sample follows the track while its own (z, v, chi, m) is the
@@ -125,22 +134,24 @@ TMA_HD inline void rollout_aircraft_step(const ProblemView& pv, int i, int k, co
   if (has_left_envelope(out)) return;
   const PerformanceParams& perf = pv.perf[t.perf_index];
   const int at = i * pv.model.horizon + k;
-  const Control c = controls[at];
   const Wind w = wind_at_nodes(pv.wind, wind_u, wind_v, s.x_m, s.y_m, s.z_m, t_s);
   const AeroConfig cfg = aero_config_for(pv.model.approach, t.role, pv.arrival_runway, s);
-  AirStep air;
   if (track != nullptr && track->following && track->steps[k].config == cfg) {
-    air = track->steps[k].air;
-  } else {
-    const ControlTrig ct = trig != nullptr ? trig[at] : control_trig(c);  // only off the track
-    air = step_air(perf, cfg, s, c, ct, pv.model.dt_s);
+    const AirTrackStep& on = track->steps[k];
+    const StepResult r = step_with_wind(s, on.air, w, pv.model.dt_s);
+    s = r.next;
+    sums.burn_kg += r.fuel_kg;
+    note_violations(out, on.envelope_violations, k);
+  } else {  // off the track: the control and its trigonometry are needed only here
+    const Control c = controls[at];
+    const ControlTrig ct = trig != nullptr ? trig[at] : control_trig(c);
+    const AirStep air = step_air(perf, cfg, s, c, ct, pv.model.dt_s);
     if (track != nullptr) track->following = false;
+    const StepResult r = step_with_wind(s, air, w, pv.model.dt_s);
+    s = r.next;
+    sums.burn_kg += r.fuel_kg;
+    note_violations(out, step_envelope_violations(pv, perf, c, s), k);
   }
-  const StepResult r = step_with_wind(s, air, w, pv.model.dt_s);
-  s = r.next;
-  sums.burn_kg += r.fuel_kg;
-  note_violations(out, check_control_envelope(pv.model.envelope, c) | check_state_envelope(pv.model.envelope, s, perf.oew_kg),
-                  k);
   const bool in_envelope = accumulate_step_terms(pv, t, s, k + 1, sums);
   if (in_envelope && out.landed_step == 0) out.landed_step = k + 1;
 }
@@ -173,6 +184,7 @@ TMA_HD inline void air_track(const ProblemView& pv, int i, const Control* contro
     steps[k].config = aero_config_for(pv.model.approach, t.role, pv.arrival_runway, s);
     steps[k].air = step_air(perf, steps[k].config, s, controls[at], ct, dt);
     s = step_with_wind(s, steps[k].air, w, dt).next;
+    steps[k].envelope_violations = step_envelope_violations(pv, perf, controls[at], s);
   }
 }
 
