@@ -13,7 +13,6 @@ struct BackendRequest {
   std::string kind = "auto";  ///< auto | cpu | cuda
   int cuda_device = 0;
   int cuda_block_size = 128;
-  int cuda_warps_per_sm = 0;
   int cpu_threads = 0;
 };
 

@@ -358,11 +358,7 @@ BackendStatus CudaBackend::evaluate(int iteration, int samples) {
                                   std::to_string(layout.particle_shared_bytes) + " B of shared memory, more than a " +
                                   "block of this device has (" + std::to_string(m.max_shared_bytes) + " B)");
   }
-  int grid = blocks_for(m.settings.particles, layout.particles_per_block);
-  if (m.cfg.evaluate_warps_per_sm > 0) {  // fewer, longer-lived blocks, each taking several particles
-    const int warps_per_block = layout.threads_per_block / kWarp;
-    grid = std::min(grid, std::max(1, m.sm_count * m.cfg.evaluate_warps_per_sm / warps_per_block));
-  }
+  const int grid = blocks_for(m.settings.particles, layout.particles_per_block);
   const int tpb = m.threads_per_particle_kernel;
   const int tracks_count = m.settings.particles * m.n;
   air_track_kernel<<<blocks_for(tracks_count, tpb), tpb>>>(m.view, m.controls.get(), m.settings.particles,
@@ -380,6 +376,12 @@ BackendStatus CudaBackend::evaluate(int iteration, int samples) {
   m.last_iteration = iteration;
   m.last_samples = samples;
   return BackendStatus::success();
+}
+
+int CudaBackend::rollout_block_threads() const {
+  const Impl& m = *impl_;
+  if (m.n == 0) return 0;
+  return rollout_layout(m.n, m.cfg.evaluate_block_size, m.view.wind, m.max_shared_bytes).threads_per_block;
 }
 
 BackendStatus CudaBackend::best(BestParticle& out) {

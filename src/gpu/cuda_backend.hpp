@@ -17,10 +17,6 @@ struct CudaBackendSettings {
   /// aircraft of a particle, so a block holds as many whole particles as fit in this many
   /// threads, at least one (at most 1,024 threads): N = 10 takes 320 threads a particle.
   int evaluate_block_size = 128;
-  /// Rollout warps resident per multiprocessor; 0: as many blocks as particles need, as
-  /// the hardware holds them. Fewer make each block take several particles in turn
-  /// (tma-bench sweeps it).
-  int evaluate_warps_per_sm = 0;
 };
 
 class CudaBackend final : public RolloutBackend {
@@ -48,6 +44,9 @@ class CudaBackend final : public RolloutBackend {
   BackendStatus download_controls(std::vector<Control>& out) const;
   /// Replaces every particle's controls (equivalence tests feed both backends the same).
   BackendStatus upload_controls(const std::vector<Control>& controls);
+  /// Threads per block the rollout kernel launches with for the loaded problem (whole
+  /// particles: what evaluate_block_size becomes); 0 before a load.
+  int rollout_block_threads() const;
 
  private:
   struct Impl;

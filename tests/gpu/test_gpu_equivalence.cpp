@@ -109,22 +109,19 @@ SmcProblem fleet(int arrivals, int departures, const WindGridSettings& grid = Wi
 }
 
 // A small fleet and one over a warp's width of aircraft (two aircraft a thread), arrivals and
-// departures, with every particle's block resident at once or (third value > 0) that many
-// resident warps per SM, each block taking several particles in turn.
-class GpuWeights : public ::testing::TestWithParam<std::tuple<int, int, int>> {};
+// departures.
+class GpuWeights : public ::testing::TestWithParam<std::tuple<int, int>> {};
 
 /// Both backends evaluate the very same controls with the same disturbances for two
 /// iterations: at least 99.9 % of the feasibility flags agree and every log-weight that is
 /// finite on both agrees to 1e-4 relative. `separation_fraction` gets the fraction of the
 /// first iteration's (particle, aircraft) nominal rollouts that lose separation (CPU).
-void expect_weights_match(const SmcProblem& p, int warps_per_sm, double* separation_fraction) {
+void expect_weights_match(const SmcProblem& p, double* separation_fraction) {
   SmcSettings s;
   s.particles = p.n_aircraft() > 32 ? 1024 : 4096;
   s.iterations = 3;
   CpuBackend cpu(0);
-  gpu::CudaBackendSettings g;
-  g.evaluate_warps_per_sm = warps_per_sm;
-  gpu::CudaBackend gpu_backend(g);
+  gpu::CudaBackend gpu_backend;
   EXPECT_TRUE(gpu_backend.status().ok) << gpu_backend.status().reason;
   if (!gpu_backend.status().ok) return;
   ASSERT_TRUE(cpu.load(p, s, 3, {}, {}).ok);
@@ -177,9 +174,9 @@ void expect_weights_match(const SmcProblem& p, int warps_per_sm, double* separat
 
 TEST_P(GpuWeights, MatchTheCpuForTheSameControlsAndRandomNumbers) {
   SKIP_WITHOUT_GPU();
-  const auto [arrivals, departures, warps_per_sm] = GetParam();
+  const auto [arrivals, departures] = GetParam();
   double lost = 0.0;
-  expect_weights_match(fleet(arrivals, departures), warps_per_sm, &lost);
+  expect_weights_match(fleet(arrivals, departures), &lost);
 }
 
 // Each departure with a twin straight above it, 280 m higher (inside the 1,000 ft minimum):
@@ -195,7 +192,7 @@ TEST(GpuWeights, MatchTheCpuWhereSeparationDecides) {
   }
   prepare_tasks(p);
   double lost = 0.0;
-  expect_weights_match(p, 0, &lost);
+  expect_weights_match(p, &lost);
   EXPECT_GT(lost, 0.1) << "too few separation losses to test the checks";
   EXPECT_LT(lost, 0.7) << "separation lost nearly everywhere: the checks decide nothing";
 }
@@ -208,12 +205,12 @@ TEST(GpuWeights, MatchTheCpuOnOddAndLargestWindGrids) {
   for (const WindGridSettings& grid : {WindGridSettings{3, 3, 1}, WindGridSettings{4, 4, 4}}) {
     SCOPED_TRACE("grid " + std::to_string(grid.nx) + " x " + std::to_string(grid.ny) + " x " + std::to_string(grid.nz));
     double lost = 0.0;
-    expect_weights_match(fleet(4, 3, grid), 0, &lost);
+    expect_weights_match(fleet(4, 3, grid), &lost);
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Fleets, GpuWeights,
-                         ::testing::Values(std::tuple{4, 3, 0}, std::tuple{17, 17, 0}, std::tuple{4, 3, 2}));
+                         ::testing::Values(std::tuple{4, 3}, std::tuple{17, 17}));
 
 double plan_score(const SmcProblem& p, const BestParticle& b, int* failed) {
   std::vector<RolloutAircraft> out(static_cast<std::size_t>(p.n_aircraft()));

@@ -29,8 +29,9 @@ using namespace tma;
 
 struct Row {
   std::string backend;
-  int aircraft = 0, particles = 0, iterations_asked = 0, block = 0;
-  int warps_per_sm = 0;  ///< GPU rows: resident rollout warps per SM asked for (0 = one per particle)
+  int aircraft = 0, particles = 0, iterations_asked = 0;
+  int block_asked = 0;     ///< GPU rows: threads per block asked of the rollout kernel
+  int block_launched = 0;  ///< GPU rows: threads per block it launched with (whole particles)
   double median_ms = 0;
   int iterations_done = 0;
   long long rollouts = 0;
@@ -60,8 +61,17 @@ SmcProblem make_problem(const config::ScenarioConfig& sc, const ModelSettings& m
   return p;
 }
 
+/// Threads per block the backend's rollout kernel launched with (0: not a GPU backend).
+int launched_block_threads(const RolloutBackend& backend) {
+#if defined(TMA_HAVE_CUDA)
+  if (const auto* g = dynamic_cast<const gpu::CudaBackend*>(&backend)) return g->rollout_block_threads();
+#endif
+  (void)backend;
+  return 0;
+}
+
 Row measure(RolloutBackend& backend, const std::string& name, const SmcProblem& p, SmcSettings s, int repeats,
-            int block, int warps_per_sm = 0) {
+            int block_asked) {
   std::vector<double> ms;
   SmcResult last = run_smc(backend, p, s, 1000, {}, {});  // warm-up: allocation, module load
   for (int r = 0; r < repeats && last.status.ok; ++r) {
@@ -81,8 +91,8 @@ Row measure(RolloutBackend& backend, const std::string& name, const SmcProblem& 
   row.aircraft = p.n_aircraft();
   row.particles = s.particles;
   row.iterations_asked = s.iterations;
-  row.block = block;
-  row.warps_per_sm = warps_per_sm;
+  row.block_asked = block_asked;
+  row.block_launched = launched_block_threads(backend);
   row.median_ms = ms[ms.size() / 2];
   row.iterations_done = last.iterations_done;
   row.rollouts = last.rollouts;
@@ -93,13 +103,13 @@ Row measure(RolloutBackend& backend, const std::string& name, const SmcProblem& 
 
 void print(const std::vector<Row>& rows, std::ostream& out) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-6s %4s %8s %5s %6s %7s %12s %6s %12s %12s %14s %9s\n", "backend", "N", "L", "J",
-                "block", "warp/SM", "ms/update", "iters", "rollouts", "rollouts/s", "acft-steps/s", "GPU/CPU");
+  std::snprintf(line, sizeof line, "%-6s %4s %8s %5s %6s %8s %12s %6s %12s %12s %14s %9s\n", "backend", "N", "L", "J",
+                "block", "launched", "ms/update", "iters", "rollouts", "rollouts/s", "acft-steps/s", "GPU/CPU");
   out << line;
   for (const Row& r : rows) {
-    std::snprintf(line, sizeof line, "%-6s %4d %8d %5d %6d %7s %12.1f %6d %12.4g %12.4g %14.4g %9s\n", r.backend.c_str(),
-                  r.aircraft, r.particles, r.iterations_asked, r.block,
-                  r.backend == "cpu" ? "-" : (r.warps_per_sm > 0 ? std::to_string(r.warps_per_sm).c_str() : "all"),
+    std::snprintf(line, sizeof line, "%-6s %4d %8d %5d %6s %8s %12.1f %6d %12.4g %12.4g %14.4g %9s\n", r.backend.c_str(),
+                  r.aircraft, r.particles, r.iterations_asked, r.block_asked > 0 ? std::to_string(r.block_asked).c_str() : "-",
+                  r.block_launched > 0 ? std::to_string(r.block_launched).c_str() : "-",
                   r.median_ms, r.iterations_done,
                   static_cast<double>(r.rollouts), r.rollouts_per_s, r.aircraft_steps_per_s,
                   r.ratio > 0 ? (std::to_string(static_cast<long long>(r.ratio + 0.5)) + "x").c_str() : "-");
@@ -113,8 +123,8 @@ nlohmann::json row_json(const Row& r) {
           {"aircraft", r.aircraft},
           {"particles", r.particles},
           {"iterations_asked", r.iterations_asked},
-          {"block", r.block},
-          {"warps_per_sm", r.warps_per_sm},
+          {"block_asked", r.block_asked},
+          {"block_launched", r.block_launched},
           {"median_ms", r.median_ms},
           {"iterations_done", r.iterations_done},
           {"rollouts", r.rollouts},
@@ -125,16 +135,13 @@ nlohmann::json row_json(const Row& r) {
 }
 
 void write_json(const std::string& path, const std::string& device, const std::vector<Row>& rows,
-                const std::vector<Row>& sweep, const std::vector<Row>& warp_sweep) {
+                const std::vector<Row>& sweep) {
   auto list = [](const std::vector<Row>& rs) {
     nlohmann::json a = nlohmann::json::array();
     for (const Row& r : rs) a.push_back(row_json(r));
     return a;
   };
-  const nlohmann::json j = {{"device", device},
-                            {"rows", list(rows)},
-                            {"block_sweep", list(sweep)},
-                            {"warps_per_sm_sweep", list(warp_sweep)}};
+  const nlohmann::json j = {{"device", device}, {"rows", list(rows)}, {"block_sweep", list(sweep)}};
   std::ofstream(path) << j.dump(2) << "\n";
 }
 
@@ -148,7 +155,6 @@ int main(int argc, char** argv) {
   std::vector<int> aircraft{1, 5, 10, 20, 40};
   std::vector<int> particles{1024, 10240, 102400};
   std::vector<int> blocks{32, 64, 128, 256, 512, 1024};
-  std::vector<int> warps_per_sm{0, 4, 8, 16, 32};
   int repeats = 3, cpu_iterations = 0, cpu_max_particles = 10240, cpu_max_aircraft = 10, cpu_threads = 0, device = 0;
   bool no_gpu = false, no_cpu = false;
   app.add_option("--scenario", scenario, "bench scenario (first N aircraft)");
@@ -158,8 +164,6 @@ int main(int argc, char** argv) {
   app.add_option("--blocks", blocks,
                  "threads per block asked of the rollout kernel in the sweep (N = 10, L = 10,240; a block holds "
                  "whole particles, at least one)");
-  app.add_option("--warps-per-sm", warps_per_sm,
-                 "resident rollout warps per SM of the second sweep (N = 10, L = 10,240, block 128; 0 = all)");
   app.add_option("--repeats", repeats, "timed updates per row (median)");
   app.add_option("--cpu-iterations", cpu_iterations, "J_max of the CPU rows (0 = the profile's); fewer keeps it short");
   app.add_option("--cpu-max-particles", cpu_max_particles);
@@ -227,34 +231,17 @@ int main(int argc, char** argv) {
     }
   }
 #endif
-  std::vector<Row> warp_sweep;
-#if defined(TMA_HAVE_CUDA)
-  if (gpu && static_cast<int>(sc.scenario.aircraft.size()) >= 10) {
-    const SmcProblem p = make_problem(sc, sv.model, 10);
-    for (int w : warps_per_sm) {
-      gpu::CudaBackend g(gpu::CudaBackendSettings{device, 128, w});
-      SmcSettings s = sv.smc;
-      s.particles = 10240;
-      s.warm_start = false;
-      warp_sweep.push_back(measure(g, "cuda", p, s, repeats, 128, w));
-    }
-  }
-#endif
   std::cout << "\nMPC update (whole SMC run), median of " << repeats << ":\n";
   print(rows, std::cout);
   if (!sweep.empty()) {
     std::cout << "\nblock-size sweep, N = 10, L = 10,240:\n";
     print(sweep, std::cout);
   }
-  if (!warp_sweep.empty()) {
-    std::cout << "\nresident-warps sweep, N = 10, L = 10,240, block 128:\n";
-    print(warp_sweep, std::cout);
-  }
-  write_json(json, device_name, rows, sweep, warp_sweep);
+  write_json(json, device_name, rows, sweep);
   std::cout << "wrote " << json << "\n";
   // A row whose backend failed is in the table and the JSON with its reason; the exit code
   // says so too, for scripts.
-  for (const std::vector<Row>* set : {&rows, &sweep, &warp_sweep}) {
+  for (const std::vector<Row>* set : {&rows, &sweep}) {
     for (const Row& r : *set) {
       if (!r.failure.empty()) return 1;
     }

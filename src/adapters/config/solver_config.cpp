@@ -106,7 +106,6 @@ SolverConfig read_solver_config(ConfigNode& node) {
   if (c.cuda_block_size % 32 != 0) {
     throw ConfigError(node.file(), node.key_path("cuda_block_size"), "must be a multiple of 32 in [32, 1024]");
   }
-  c.cuda_warps_per_sm = static_cast<int>(node.integer("cuda_warps_per_sm", c.cuda_warps_per_sm, 0, 64));
 
   ConfigNode smc = node.child("smc");
   c.smc.particles = static_cast<int>(smc.integer("particles", c.smc.particles, 2, 1 << 22));
@@ -164,7 +163,6 @@ BackendRequest backend_request(const SolverConfig& solver) {
   request.kind = solver.backend;
   request.cuda_device = solver.cuda_device;
   request.cuda_block_size = solver.cuda_block_size;
-  request.cuda_warps_per_sm = solver.cuda_warps_per_sm;
   request.cpu_threads = solver.smc.threads;
   return request;
 }

@@ -16,7 +16,6 @@ struct SolverConfig {
   std::string backend = "cpu";  ///< auto | cpu | cuda
   int cuda_device = 0;
   int cuda_block_size = 128;   ///< threads per block asked of the rollout kernel (whole particles, at least one)
-  int cuda_warps_per_sm = 0;   ///< resident rollout warps per SM; 0 = as many as the particles need
   SmcSettings smc;
   ModelSettings model;
 };
