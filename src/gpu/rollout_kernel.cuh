@@ -9,12 +9,13 @@
 /// taking the wind-free part of each step from the particle's air_track (computed once per
 /// particle and aircraft by air_track_kernel) while the sample follows it.
 /// The warps of a particle share, in shared memory:
-/// - each sample's wind realisation: the warps draw its normals by counter
-///   (RngStream::normal_pair_at: the numbers the CPU draws in turn) and update its rows
-///   (wind_row_value), then every aircraft interpolates it;
+/// - each sample's wind realisation: the warps draw its normals by counter, a Philox block
+///   of two pairs at a time (wind_draw_quad: the numbers the CPU draws in turn), and update
+///   its rows (wind_row_value_from) from the block's copy of the factors, then every
+///   aircraft interpolates it;
 /// - the aircraft positions after each step, for the separation checks (report eq.
-///   avoidance): each thread marks its own aircraft against every other, the set the CPU
-///   marks pair by pair.
+///   avoidance): each pair is checked once, by one of its aircraft, which leaves a mark for
+///   the other: the pairs the CPU checks in turn.
 /// The per-(particle, aircraft) log-weights and steps held are summed over the lanes by
 /// shuffles.
 #include <cuda_runtime.h>
