@@ -43,6 +43,9 @@ enum class RngPurpose : std::uint32_t {
   Perturbation = 3,
   Resampling = 4,
   PlantDisturbance = 5,
+  /// Seeds of the GPU's optional cuRAND XORWOW disturbance streams, one per (particle,
+  /// sample, warp of the particle); not the CPU's numbers.
+  XorwowSeeds = 6,
 };
 
 /// Uniform in the open interval (0, 1) from the top 24 of 32 random bits.
@@ -117,11 +120,12 @@ class RngStream {
     out[3] = n3;
   }
 
- private:
   /// Block i of the stream: four 32-bit words.
   TMA_HD Philox4x32 block(std::uint32_t i) const {
     return philox4x32_10(Philox4x32{{i, base_[0], base_[1], base_[2]}}, k0_, k1_);
   }
+
+ private:
 
   TMA_HD void refill() {
     buf_ = block(block_++);

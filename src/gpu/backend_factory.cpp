@@ -26,7 +26,9 @@ BackendChoice make_backend(const BackendRequest& r) {
   std::string why = "this build has no CUDA backend";
 #if defined(TMA_HAVE_CUDA)
   if (gpu::cuda_device_available(r.cuda_device, why)) {
-    auto cuda = std::make_unique<gpu::CudaBackend>(gpu::CudaBackendSettings{r.cuda_device, r.cuda_block_size});
+    auto cuda = std::make_unique<gpu::CudaBackend>(gpu::CudaBackendSettings{
+        r.cuda_device, r.cuda_block_size,
+        r.cuda_xorwow ? gpu::DisturbanceGenerator::Xorwow : gpu::DisturbanceGenerator::Philox});
     if (cuda->status().ok) {
       c.name = "cuda";
       c.reason = (r.kind == "cuda" ? "requested: " : "auto: ") + gpu::cuda_device_description(r.cuda_device);

@@ -13,6 +13,7 @@ struct BackendRequest {
   std::string kind = "auto";  ///< auto | cpu | cuda
   int cuda_device = 0;
   int cuda_block_size = 128;
+  bool cuda_xorwow = false;  ///< rollout disturbances from cuRAND XORWOW instead of Philox
   int cpu_threads = 0;
 };
 

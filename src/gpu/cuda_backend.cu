@@ -330,21 +330,30 @@ BackendStatus CudaBackend::load(const SmcProblem& problem, const SmcSettings& se
 
 namespace {
 
-/// Launches rollout_kernel<A> with the layout's shared memory, raising the kernel's limit
-/// first when it needs more than the default 48 KB.
-template <int A>
+/// Launches rollout_kernel<A, Xorwow> with the layout's shared memory, raising the kernel's
+/// limit first when it needs more than the default 48 KB.
+template <int A, bool Xorwow>
 BackendStatus launch_rollouts(int grid, const RolloutLayout& layout, const ProblemView& view,
                               const Control* controls, const ControlTrig* trig, const AirTrackStep* tracks,
                               int particles, std::uint64_t seed,
                               std::uint32_t update, int iteration, int samples, double* log_w, double* survival) {
   if (layout.shared_bytes > 48 * 1024) {
-    TMA_TRY(check(cudaFuncSetAttribute(rollout_kernel<A>, cudaFuncAttributeMaxDynamicSharedMemorySize,
+    TMA_TRY(check(cudaFuncSetAttribute(rollout_kernel<A, Xorwow>, cudaFuncAttributeMaxDynamicSharedMemorySize,
                                        static_cast<int>(layout.shared_bytes)),
                   "rollout kernel shared memory (wind grid or fleet too large for one block?)"));
   }
-  rollout_kernel<A><<<grid, layout.threads_per_block, layout.shared_bytes>>>(
+  rollout_kernel<A, Xorwow><<<grid, layout.threads_per_block, layout.shared_bytes>>>(
       view, layout, controls, trig, tracks, particles, seed, update, iteration, samples, log_w, survival);
   return check(cudaGetLastError(), "rollout_kernel launch");
+}
+
+/// launch_rollouts for the layout's aircraft per thread and the chosen generator.
+template <typename... Args>
+BackendStatus launch_rollouts_for(const RolloutLayout& layout, bool xorwow, int grid, Args... args) {
+  if (layout.aircraft_per_thread == 1) {
+    return xorwow ? launch_rollouts<1, true>(grid, layout, args...) : launch_rollouts<1, false>(grid, layout, args...);
+  }
+  return xorwow ? launch_rollouts<2, true>(grid, layout, args...) : launch_rollouts<2, false>(grid, layout, args...);
 }
 
 }  // namespace
@@ -364,15 +373,10 @@ BackendStatus CudaBackend::evaluate(int iteration, int samples) {
   air_track_kernel<<<blocks_for(tracks_count, tpb), tpb>>>(m.view, m.controls.get(), m.settings.particles,
                                                            m.trig.get(), m.tracks.get());
   TMA_TRY(check(cudaGetLastError(), "air_track_kernel launch"));
-  if (layout.aircraft_per_thread == 1) {
-    TMA_TRY(launch_rollouts<1>(grid, layout, m.view, m.controls.get(), m.trig.get(), m.tracks.get(),
-                               m.settings.particles, m.settings.seed, m.update, iteration, samples, m.log_w.get(),
-                               m.survival.get()));
-  } else {
-    TMA_TRY(launch_rollouts<2>(grid, layout, m.view, m.controls.get(), m.trig.get(), m.tracks.get(),
-                               m.settings.particles, m.settings.seed, m.update, iteration, samples, m.log_w.get(),
-                               m.survival.get()));
-  }
+  const bool xorwow = m.cfg.disturbances == DisturbanceGenerator::Xorwow;
+  TMA_TRY(launch_rollouts_for(layout, xorwow, grid, m.view, m.controls.get(), m.trig.get(), m.tracks.get(),
+                              m.settings.particles, m.settings.seed, m.update, iteration, samples, m.log_w.get(),
+                              m.survival.get()));
   m.last_iteration = iteration;
   m.last_samples = samples;
   return BackendStatus::success();

@@ -11,12 +11,20 @@
 
 namespace tma::gpu {
 
+/// Which generator draws the rollout disturbances on the device.
+enum class DisturbanceGenerator {
+  Philox,  ///< the core engine's counter-based Philox4x32-10: the very numbers the CPU draws
+  Xorwow,  ///< cuRAND XORWOW, the report's choice: other numbers of the same distribution, so
+           ///< outside the equivalence tests (one stream per particle, sample and warp)
+};
+
 struct CudaBackendSettings {
   int device = 0;  ///< CUDA device ordinal (nothing assumes only one GPU)
   /// Threads per block asked of the rollout kernel (a multiple of 32). It runs a warp per
   /// aircraft of a particle, so a block holds as many whole particles as fit in this many
   /// threads, at least one (at most 1,024 threads): N = 10 takes 320 threads a particle.
   int evaluate_block_size = 128;
+  DisturbanceGenerator disturbances = DisturbanceGenerator::Philox;
 };
 
 class CudaBackend final : public RolloutBackend {

@@ -19,6 +19,7 @@
 /// The per-(particle, aircraft) log-weights and steps held are summed over the lanes by
 /// shuffles.
 #include <cuda_runtime.h>
+#include <curand_kernel.h>
 
 #include <cstdint>
 
@@ -93,7 +94,10 @@ inline RolloutLayout rollout_layout(int n_aircraft, int block_size, const WindMo
   return l;
 }
 
-template <int A>
+/// A: aircraft per thread (RolloutLayout); Xorwow: the rollout disturbances come from cuRAND
+/// XORWOW instead of the core engine's Philox (a separate kernel, so the default one keeps
+/// its registers).
+template <int A, bool Xorwow>
 __global__ void __launch_bounds__(kMaxRolloutThreads)
     rollout_kernel(ProblemView pv, RolloutLayout layout, const Control* controls, const ControlTrig* trig, const AirTrackStep* tracks,
                    int particles, std::uint64_t seed, std::uint32_t update, int iteration, int samples, double* log_w,
@@ -156,6 +160,15 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
       const bool active = particle_valid && sample < samples;
       const RngStream rng(seed, RngPurpose::Disturbance, update, static_cast<std::uint32_t>(iteration),
                           static_cast<std::uint32_t>(particle), static_cast<std::uint32_t>(sample));
+      // The XORWOW option: each thread draws its quads in turn from its own stream, seeded
+      // by counter for its (particle, sample, warp) so that runs still replay.
+      curandStateXORWOW_t xorwow_state;
+      if (Xorwow && active) {
+        const Philox4x32 key = RngStream(seed, RngPurpose::XorwowSeeds, update, static_cast<std::uint32_t>(iteration),
+                                         static_cast<std::uint32_t>(particle), static_cast<std::uint32_t>(sample))
+                                   .block(static_cast<std::uint32_t>(slot));
+        curand_init((static_cast<unsigned long long>(key.v[0]) << 32) | key.v[1], 0ull, 0ull, &xorwow_state);
+      }
       AircraftState s[A];
       TermSums sums[A];
       RolloutAircraft out[A];
@@ -184,7 +197,21 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
       auto draw_normals = [&](int step) {
         if (!active || step >= h) return;
         real* into = step % 2 == 0 ? normals_even : normals_odd;
-        for (int q = warps - 1 - slot; q < quads; q += warps) wind_draw_quad(pv.wind, rng, step, q, into);
+        const int pairs = wind_normals_per_step(pv.wind) / 2;
+        for (int q = warps - 1 - slot; q < quads; q += warps) {
+          if (!Xorwow) {
+            wind_draw_quad(pv.wind, rng, step, q, into);
+            continue;
+          }
+          const float2 first = curand_normal2(&xorwow_state);
+          into[4 * q] = first.x;
+          into[4 * q + 1] = first.y;
+          if (2 * q + 1 < pairs) {
+            const float2 second = curand_normal2(&xorwow_state);
+            into[4 * q + 2] = second.x;
+            into[4 * q + 3] = second.y;
+          }
+        }
       };
       const int reach = separation_reach(n);
       auto check_separation = [&]() {

@@ -71,6 +71,16 @@ TEST_F(ConfigTest, WrongTypesAndBadChoicesAreErrors) {
             std::string::npos);
 }
 
+// The GPU's disturbance generator is a solver key: philox (default) or xorwow, passed on to
+// the backend request; anything else names the choices.
+TEST_F(ConfigTest, CudaDisturbanceGeneratorIsAChoice) {
+  EXPECT_FALSE(backend_request(load_solver_config(write("p.yaml", "backend: auto\n"))).cuda_xorwow);
+  EXPECT_TRUE(backend_request(load_solver_config(write("x.yaml", "cuda_disturbances: xorwow\n"))).cuda_xorwow);
+  const std::string msg = error_of([&] { load_solver_config(write("m.yaml", "cuda_disturbances: mt19937\n")); });
+  EXPECT_NE(msg.find("cuda_disturbances"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("philox, xorwow"), std::string::npos) << msg;
+}
+
 TEST_F(ConfigTest, AirportRunwayInUseMustExist) {
   const std::string path = write("ap.yaml",
                                  "name: X\nrunways:\n  - {name: '09', threshold_x_m: 0, threshold_y_m: 0, "

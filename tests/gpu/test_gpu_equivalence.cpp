@@ -245,6 +245,63 @@ TEST(GpuBackend, WholeOptimiserReachesTheCpuPlanQuality) {
   }
 }
 
+// The XORWOW option (the report's generator) draws other numbers than the CPU, so no weight
+// is compared with the CPU's. For the same controls its weights are not the Philox ones (the
+// option is in use) but about as many are feasible, and the whole optimiser reaches the
+// CPU's plan quality with it.
+TEST(GpuBackend, XorwowDisturbancesReachTheCpuPlanQuality) {
+  SKIP_WITHOUT_GPU();
+  gpu::CudaBackendSettings xorwow_settings;
+  xorwow_settings.disturbances = gpu::DisturbanceGenerator::Xorwow;
+  {
+    const SmcProblem p = fleet(4, 3);
+    SmcSettings s;
+    s.particles = 4096;
+    gpu::CudaBackend philox;
+    gpu::CudaBackend xorwow(xorwow_settings);
+    ASSERT_TRUE(philox.load(p, s, 3, {}, {}).ok);
+    ASSERT_TRUE(xorwow.load(p, s, 3, {}, {}).ok);
+    std::vector<Control> controls;
+    ASSERT_TRUE(philox.download_controls(controls).ok);
+    ASSERT_TRUE(xorwow.upload_controls(controls).ok);
+    const int samples = s.schedule.samples(1);
+    ASSERT_TRUE(philox.evaluate(1, samples).ok);
+    ASSERT_TRUE(xorwow.evaluate(1, samples).ok);
+    std::vector<double> wp, wx;
+    ASSERT_TRUE(philox.download_log_weights(wp).ok);
+    ASSERT_TRUE(xorwow.download_log_weights(wx).ok);
+    ASSERT_EQ(wp.size(), wx.size());
+    std::size_t feasible_p = 0, feasible_x = 0, both = 0, differ = 0;
+    for (std::size_t i = 0; i < wp.size(); ++i) {
+      feasible_p += std::isfinite(wp[i]);
+      feasible_x += std::isfinite(wx[i]);
+      if (std::isfinite(wp[i]) && std::isfinite(wx[i])) {
+        ++both;
+        differ += wp[i] != wx[i];
+      }
+    }
+    ASSERT_GT(both, wp.size() / 20);
+    EXPECT_GT(differ, both * 9 / 10) << "XORWOW weights equal the Philox ones: the option is not in use";
+    EXPECT_NEAR(static_cast<double>(feasible_x), static_cast<double>(feasible_p), 0.05 * wp.size());
+  }
+  for (auto [a, d] : {std::pair{2, 2}, {3, 3}}) {
+    const SmcProblem p = fleet(a, d);
+    SmcSettings s;
+    s.particles = 2048;
+    s.iterations = 20;
+    CpuBackend cpu(0);
+    gpu::CudaBackend xorwow(xorwow_settings);
+    const SmcResult rc = run_smc(cpu, p, s, 0, {}, {});
+    const SmcResult rg = run_smc(xorwow, p, s, 0, {}, {});
+    ASSERT_TRUE(rc.status.ok && rg.status.ok) << rg.status.reason;
+    EXPECT_EQ(rg.rollouts, rc.rollouts);
+    int fc = 0, fg = 0;
+    const double sc = plan_score(p, rc.best, &fc), sg = plan_score(p, rg.best, &fg);
+    EXPECT_LE(fg, fc) << a << " arrivals, " << d << " departures";
+    EXPECT_GT(sg, sc - 0.02) << a << " arrivals, " << d << " departures: XORWOW " << sg << " CPU " << sc;
+  }
+}
+
 TEST(GpuBackend, BadDeviceIsAStatusNotAnExit) {
   gpu::CudaBackend b(gpu::CudaBackendSettings{63, 256});
   EXPECT_FALSE(b.status().ok);

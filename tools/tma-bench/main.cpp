@@ -156,7 +156,7 @@ int main(int argc, char** argv) {
   std::vector<int> particles{1024, 10240, 102400};
   std::vector<int> blocks{32, 64, 128, 256, 512, 1024};
   int repeats = 3, cpu_iterations = 0, cpu_max_particles = 10240, cpu_max_aircraft = 10, cpu_threads = 0, device = 0;
-  bool no_gpu = false, no_cpu = false;
+  bool no_gpu = false, no_cpu = false, xorwow = false;
   app.add_option("--scenario", scenario, "bench scenario (first N aircraft)");
   app.add_option("--solver", solver, "solver profile (J_max, schedule, model)");
   app.add_option("--aircraft", aircraft, "aircraft counts N");
@@ -173,6 +173,7 @@ int main(int argc, char** argv) {
   app.add_option("--json", json, "JSON output");
   app.add_flag("--no-gpu", no_gpu);
   app.add_flag("--no-cpu", no_cpu);
+  app.add_flag("--xorwow", xorwow, "GPU rows draw the disturbances with cuRAND XORWOW instead of Philox");
   CLI11_PARSE(app, argc, argv);
 
   const config::SolverConfig sv = config::load_solver_config(solver);
@@ -184,16 +185,19 @@ int main(int argc, char** argv) {
   std::unique_ptr<RolloutBackend> gpu;
 #if defined(TMA_HAVE_CUDA)
   std::string why;
+  const gpu::DisturbanceGenerator generator =
+      xorwow ? gpu::DisturbanceGenerator::Xorwow : gpu::DisturbanceGenerator::Philox;
   if (!no_gpu && gpu::cuda_device_available(device, why)) {
-    gpu = std::make_unique<gpu::CudaBackend>(gpu::CudaBackendSettings{device, 128});
-    device_name = gpu::cuda_device_description(device);
+    gpu = std::make_unique<gpu::CudaBackend>(gpu::CudaBackendSettings{device, 128, generator});
+    device_name = gpu::cuda_device_description(device) + (xorwow ? ", cuRAND XORWOW disturbances" : "");
   } else if (!no_gpu) {
     std::cout << "no GPU: " << why << "\n";
   }
 #endif
   std::cout << "device: " << device_name << "; CPU threads: " << (cpu_threads > 0 ? cpu_threads : static_cast<int>(std::thread::hardware_concurrency()))
             << "; J_max " << sv.smc.iterations << ", SampleSchedule floor(" << sv.smc.schedule.base << " + "
-            << sv.smc.schedule.scale << " e^(" << sv.smc.schedule.rate << " J)), H " << sv.model.horizon << "\n";
+            << sv.smc.schedule.scale << " e^(" << sv.smc.schedule.rate << " J)), H " << sv.model.horizon
+            << "; GPU disturbances " << (xorwow ? "cuRAND XORWOW" : "Philox") << "\n";
   CpuBackend cpu(cpu_threads);
   std::vector<Row> rows;
   for (int n : aircraft) {
@@ -223,7 +227,7 @@ int main(int argc, char** argv) {
   if (gpu && static_cast<int>(sc.scenario.aircraft.size()) >= 10) {
     const SmcProblem p = make_problem(sc, sv.model, 10);
     for (int b : blocks) {
-      gpu::CudaBackend g(gpu::CudaBackendSettings{device, b});
+      gpu::CudaBackend g(gpu::CudaBackendSettings{device, b, generator});
       SmcSettings s = sv.smc;
       s.particles = 10240;
       s.warm_start = false;

@@ -106,6 +106,7 @@ SolverConfig read_solver_config(ConfigNode& node) {
   if (c.cuda_block_size % 32 != 0) {
     throw ConfigError(node.file(), node.key_path("cuda_block_size"), "must be a multiple of 32 in [32, 1024]");
   }
+  c.cuda_disturbances = node.text("cuda_disturbances", c.cuda_disturbances, {"philox", "xorwow"});
 
   ConfigNode smc = node.child("smc");
   c.smc.particles = static_cast<int>(smc.integer("particles", c.smc.particles, 2, 1 << 22));
@@ -163,6 +164,7 @@ BackendRequest backend_request(const SolverConfig& solver) {
   request.kind = solver.backend;
   request.cuda_device = solver.cuda_device;
   request.cuda_block_size = solver.cuda_block_size;
+  request.cuda_xorwow = solver.cuda_disturbances == "xorwow";
   request.cpu_threads = solver.smc.threads;
   return request;
 }

@@ -16,6 +16,7 @@ struct SolverConfig {
   std::string backend = "cpu";  ///< auto | cpu | cuda
   int cuda_device = 0;
   int cuda_block_size = 128;   ///< threads per block asked of the rollout kernel (whole particles, at least one)
+  std::string cuda_disturbances = "philox";  ///< philox (the CPU's numbers) | xorwow (cuRAND, the report's)
   SmcSettings smc;
   ModelSettings model;
 };
