@@ -45,10 +45,12 @@ class RolloutBackend {
 
   /// Algorithm 1 inner loop for iteration J: every particle draws `samples` disturbance
   /// realisations; per-aircraft log-weights restart at log(1/L) (dropped: a constant) and
-  /// accumulate log J_T, or become -inf on a constraint failure.
+  /// accumulate log J_T, or become -inf on a constraint failure. Returns once the weights
+  /// are computed, so that the caller's clock says when the iteration ended.
   virtual BackendStatus evaluate(int iteration, int samples) = 0;
 
-  /// Best particle of the last evaluated iteration.
+  /// Best particle of the last evaluated iteration (run_smc asks once, for the iteration it
+  /// stops after: a device backend copies the plan back only then).
   virtual BackendStatus best(BestParticle& out) = 0;
 
   /// Per-aircraft systematic resampling by the last weights, then perturbation.

@@ -12,13 +12,13 @@ SmcResult run_smc(RolloutBackend& backend, const SmcProblem& problem, const SmcS
     const int samples = settings.schedule.samples(j);
     r.status = backend.evaluate(j, samples);
     if (!r.status.ok) break;
-    r.status = backend.best(r.best);
-    if (!r.status.ok) break;
     r.iterations_done = j;
     r.rollouts += static_cast<long long>(samples) * settings.particles;
-    if (j == settings.iterations) break;
-    if (deadline && std::chrono::steady_clock::now() >= *deadline) {
-      r.stopped_early = true;
+    const bool out_of_time = j < settings.iterations && deadline && std::chrono::steady_clock::now() >= *deadline;
+    if (j == settings.iterations || out_of_time) {
+      // Only the last iteration's best is returned, so it is the only one asked for.
+      r.stopped_early = out_of_time;
+      r.status = backend.best(r.best);
       break;
     }
     r.status = backend.resample_and_perturb(j);

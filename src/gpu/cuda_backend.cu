@@ -379,7 +379,10 @@ BackendStatus CudaBackend::evaluate(int iteration, int samples) {
                               m.survival.get()));
   m.last_iteration = iteration;
   m.last_samples = samples;
-  return BackendStatus::success();
+  // Waits for the rollouts (RolloutBackend::evaluate returns once the weights exist): the
+  // optimiser's deadline check then reads the iteration's end, and a fault in the kernel
+  // surfaces here as this iteration's status.
+  return check(cudaDeviceSynchronize(), "rollout_kernel");
 }
 
 int CudaBackend::rollout_block_threads() const {
