@@ -22,18 +22,20 @@ TMA_HD inline real wrap_pi(real a) {
 
 /// atan2 for the rollout loop: the same instructions on the CPU and the GPU (libm's and
 /// CUDA's differ, and both are far slower). The quotient of the smaller by the larger
-/// magnitude is reduced to |u| <= tan(pi/8) and atan(u) taken from Cephes' single-precision
-/// polynomial (S. Moshier, atanf.c); the octant then sets the angle. Within 3e-7 rad of
+/// magnitude is reduced to |u| <= tan(pi/8), in one division, and atan(u) taken from Cephes'
+/// single-precision polynomial (S. Moshier, atanf.c); the octant then sets the angle. Within 3e-7 rad of
 /// std::atan2 (tests/core, Angles); atan2(0, 0) = 0; NaN in, NaN out.
 TMA_HD inline real fast_atan2(real y, real x) {
   if (x != x || y != y) return x + y;  // NaN (a diverged state) stays NaN
   const real ax = std::fabs(x), ay = std::fabs(y);
   const real big = ax > ay ? ax : ay;
   const real small = ax > ay ? ay : ax;
-  const real t = big > 0.0f ? small / big : 0.0f;  // in [0, 1]
+  // u = t or (t - 1) / (t + 1) for t = small / big, written as one quotient (one division).
   constexpr real kTanPiOver8 = 0.414213562373095f;
-  const bool upper = t > kTanPiOver8;
-  const real u = upper ? (t - 1.0f) / (t + 1.0f) : t;
+  const bool upper = small > kTanPiOver8 * big;
+  const real num = upper ? small - big : small;
+  const real den = upper ? small + big : big;
+  const real u = den > 0.0f ? num / den : 0.0f;  // in [-tan(pi/8), tan(pi/8)]
   const real z = u * u;
   real a = (((8.05374449538e-2f * z - 1.38776856032e-1f) * z + 1.99777106478e-1f) * z - 3.33329491539e-1f) * z * u + u;
   if (upper) a += 0.25f * kPi;
