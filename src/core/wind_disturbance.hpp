@@ -40,24 +40,41 @@ TMA_HD inline int wind_row_node(const WindModel& m, int r) {
   return r < n ? r : r - n;  // r < 2n; a compare, not an integer division
 }
 
-/// Offset of row `node` in a packed lower triangle (row i holds i + 1 entries).
-TMA_HD inline int wind_triangle_offset(int node) { return node * (node + 1) / 2; }
+/// Entries of row `node` of a factor's lower triangle with its rows padded with zeros to a
+/// multiple of four (the GPU's copy in shared memory): node + 1 rounded up.
+TMA_HD inline int wind_padded_row_length(int node) { return (node + 4) / 4 * 4; }
+
+/// Offset of row `node` in that padded triangle: rows 4g .. 4g + 3 hold 4 (g + 1) entries
+/// each, so the rows before group g hold 16 (1 + .. + g) = 8 g (g + 1). The offset of row n
+/// is the size of an n-row triangle.
+TMA_HD inline int wind_padded_row_offset(int node) {
+  const int g = node / 4;
+  return 8 * g * (g + 1) + (node - 4 * g) * 4 * (g + 1);
+}
 
 /// New value of row r from its current value and this step's normals (wind_normals_per_step
 /// of them, in draw order), with `factor_row` the row of the factor this step uses: row
-/// wind_row_node(r) of Q-hat on the first step, of Q after (the first node + 1 entries are
-/// read, so a full row-major row and a packed triangle's row serve alike). Correlated: one
-/// row of W(0) = Q-hat v(0) on the first step and of W(k+1) = a W(k) + Q v(k+1) after, Q lower
-/// triangular, u and v independent; IidGaussian: a fresh independent draw (factor_row unused).
+/// node = wind_row_node(r) of Q-hat on the first step, of Q after, of which `count` entries are
+/// read: node + 1, or more where the row and the normals past it are padded (the entries
+/// past node must then be zero and the normals past them finite). Correlated: one row of
+/// W(0) = Q-hat v(0) on the first step and of W(k+1) = a W(k) + Q v(k+1) after, Q lower
+/// triangular, u and v independent; IidGaussian: a fresh independent draw (factor_row
+/// unused). The products are summed in turn, four to a loop pass: padding only adds zeros.
 /// Each row reads only its own current value, so the rows of a step can be updated in any
 /// order or in parallel.
-TMA_HD inline real wind_row_value_from(const WindModel& m, bool first_step, int r, const real* normals,
-                                       real current, const real* factor_row) {
+TMA_HD inline real wind_row_value_from(const WindModel& m, bool first_step, int r, int node, const real* normals,
+                                       real current, const real* factor_row, int count) {
   if (m.kind == WindKind::IidGaussian) return m.iid_sigma_mps * normals[r];
-  const int node = wind_row_node(m, r);
   const real* v = normals + (r - node);  // v_X or v_Y: the component's first normal
   real acc = first_step ? 0.0f : m.a * current;
-  for (int j = 0; j <= node; ++j) acc += factor_row[j] * v[j];
+  int j = 0;
+  for (; j + 4 <= count; j += 4) {
+    acc += factor_row[j] * v[j];
+    acc += factor_row[j + 1] * v[j + 1];
+    acc += factor_row[j + 2] * v[j + 2];
+    acc += factor_row[j + 3] * v[j + 3];
+  }
+  for (; j < count; ++j) acc += factor_row[j] * v[j];
   return acc;
 }
 
@@ -66,8 +83,9 @@ TMA_HD inline real wind_row_value(const WindModel& m, bool first_step, int r, co
                                   real current) {
   const int n = wind_grid_size(m.grid);
   const real* factor = first_step ? m.q0 : m.q;
-  const real* row = m.kind == WindKind::Correlated ? factor + wind_row_node(m, r) * n : nullptr;
-  return wind_row_value_from(m, first_step, r, normals, current, row);
+  const int node = wind_row_node(m, r);
+  const real* row = m.kind == WindKind::Correlated ? factor + node * n : nullptr;
+  return wind_row_value_from(m, first_step, r, node, normals, current, row, node + 1);
 }
 
 /// Philox blocks' worth of a step's normals ("quads", two pairs each): step k's normals are

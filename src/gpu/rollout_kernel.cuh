@@ -14,8 +14,9 @@
 ///   its rows (wind_row_value_from) from the block's copy of the factors, then every
 ///   aircraft interpolates it;
 /// - the aircraft positions after each step, for the separation checks (report eq.
-///   avoidance): each pair is checked once, by one of its aircraft, which leaves a mark for
-///   the other: the pairs the CPU checks in turn.
+///   avoidance): aircraft i checks i + 1 .. i + n / 2 (mod n), so every pair is checked by
+///   one of its aircraft (the pairs n / 2 apart, for even n, by both), and a loss raises a
+///   flag for both aircraft: the losses the CPU finds by checking every pair.
 /// The per-(particle, aircraft) log-weights and steps held are summed over the lanes by
 /// shuffles.
 #include <cuda_runtime.h>
@@ -47,28 +48,34 @@ struct RolloutLayout {
 };
 
 /// Floats of one sample's wind in shared memory: this step's normals or the realisation's
-/// rows, plus one so that the 32 samples of a warp fall in different banks (an odd stride).
-__host__ __device__ inline int wind_stride_floats(const WindModel& m) { return wind_rows(m) + 1; }
+/// rows, plus three that the padded rows of the factors read past the last normal (kept at
+/// zero), which also makes the stride odd so that the 32 samples of a warp fall in different
+/// banks (wind_rows is even).
+__host__ __device__ inline int wind_stride_floats(const WindModel& m) { return wind_rows(m) + 3; }
 
-/// Shared memory of one particle, in float4: positions [aircraft slot][lane], the
-/// separation marks [aircraft slot][lane] (one word each), then two buffers of normals
+/// Aircraft i checks its separation from i + d (mod n) for d = 1 .. separation_reach(n):
+/// every pair once, those n / 2 apart for even n twice (harmless: a loss only raises flags).
+__host__ __device__ inline int separation_reach(int n) { return n / 2; }
+
+/// Position slots of one particle: every aircraft slot, then a copy of the first
+/// separation_reach(slots) of them, so that i + d needs no wrap in the checks.
+__host__ __device__ inline int position_slots(int slots) { return slots + separation_reach(slots); }
+
+/// Shared memory of one particle, in float4: positions [position slot][lane], the
+/// separation-loss flags [aircraft slot][lane] (one word each), then two buffers of normals
 /// (this step's, the next's) and the rows of each lane's sample.
 __host__ __device__ inline int shared_float4_per_particle(const WindModel& m, int slots) {
-  return slots * kWarpLanes + slots * kWarpLanes / 4 + (3 * kWarpLanes * wind_stride_floats(m) + 3) / 4;
+  return position_slots(slots) * kWarpLanes + slots * kWarpLanes / 4 +
+         (3 * kWarpLanes * wind_stride_floats(m) + 3) / 4;
 }
 
-/// Each pair of aircraft is checked once: aircraft i checks i + d (mod n) for d = 1 .. n / 2,
-/// except that for even n the pairs n / 2 apart are checked by the lower of the two.
-__host__ __device__ inline int separation_reach(int n) { return n / 2; }
-__host__ __device__ inline bool checks_pair_at(int n, int i, int d) { return 2 * d != n || i < d; }
-
 /// Shared memory of the block's copy of the correlated field's factors, in float4: Q-hat
-/// then Q as packed lower triangles (wind_triangle_offset). Every row update reads them,
-/// and from shared memory all 32 lanes of a warp read the same word at once.
+/// then Q as lower triangles with rows padded to four entries (wind_padded_row_offset), so
+/// that a row's dot product runs in whole passes of four. Every row update reads them, and
+/// from shared memory all 32 lanes of a warp read the same word at once.
 __host__ __device__ inline int shared_float4_for_factors(const WindModel& m) {
   if (m.kind != WindKind::Correlated) return 0;
-  const int n = wind_grid_size(m.grid);
-  return (2 * wind_triangle_offset(n) + 3) / 4;
+  return 2 * wind_padded_row_offset(wind_grid_size(m.grid)) / 4;
 }
 
 /// The layout for n aircraft with about `block_size` threads per block and at most
@@ -115,14 +122,14 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
   // The factors' triangles, copied once per block (every row update reads them).
   real* const factors = reinterpret_cast<real*>(shared);
   const bool correlated = pv.wind.kind == WindKind::Correlated;
-  const int triangle = correlated ? wind_triangle_offset(wind_grid_size(pv.wind.grid)) : 0;
+  const int triangle = correlated ? wind_padded_row_offset(wind_grid_size(pv.wind.grid)) : 0;
   if (correlated) {  // read first after the first block barrier below
     const int n_grid = wind_grid_size(pv.wind.grid);
     for (int node = 0; node < n_grid; ++node) {
-      const int at = wind_triangle_offset(node);
-      for (int j = threadIdx.x; j <= node; j += blockDim.x) {
-        factors[at + j] = pv.wind.q0[node * n_grid + j];
-        factors[triangle + at + j] = pv.wind.q[node * n_grid + j];
+      const int at = wind_padded_row_offset(node);
+      for (int j = threadIdx.x; j < wind_padded_row_length(node); j += blockDim.x) {
+        factors[at + j] = j <= node ? pv.wind.q0[node * n_grid + j] : 0.0f;
+        factors[triangle + at + j] = j <= node ? pv.wind.q[node * n_grid + j] : 0.0f;
       }
     }
   }
@@ -130,14 +137,21 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
   const real* const factor_next = factors + triangle;  // Q
   float4* positions = shared + shared_float4_for_factors(pv.wind) +
                       local * shared_float4_per_particle(pv.wind, warps * A);
-  unsigned* const marks = reinterpret_cast<unsigned*>(positions + warps * A * kWarpLanes);
-  real* wind = reinterpret_cast<real*>(marks + warps * A * kWarpLanes) + lane * stride;
+  unsigned* const lost_flags = reinterpret_cast<unsigned*>(positions + position_slots(warps * A) * kWarpLanes);
+  real* wind = reinterpret_cast<real*>(lost_flags + warps * A * kWarpLanes) + lane * stride;
   real* const normals_even = wind;  // normals of even steps, then of odd ones (double buffer)
   real* const normals_odd = wind + kWarpLanes * stride;
   real* nodes = wind + 2 * kWarpLanes * stride;
+  for (int j = rows; j < stride; ++j) {  // what the padded rows read past the normals
+    normals_even[j] = 0.0f;
+    normals_odd[j] = 0.0f;
+  }
   const real* wind_u = rows > 0 ? nodes : nullptr;
   const real* wind_v = rows > 0 ? nodes + rows / 2 : nullptr;
   const SeparationMinima planning = planning_minima(pv.model.separation);
+  // The flags start clear (read first after the first block barrier below); after that
+  // every flag raised is cleared by its owner before the next check.
+  for (int a = 0; a < A; ++a) lost_flags[(slot + a * warps) * kWarpLanes + lane] = 0u;
   const real dt = pv.model.dt_s;
 
   // Every thread of a block passes the same barriers: the loops below have block-uniform
@@ -186,12 +200,11 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
       // Each predicted step k takes two block barriers: phase P(k) updates the realisation's
       // rows for step k, draws the normals of step k + 1 (double-buffered) and checks the
       // separation of step k - 1; phase Q(k) notes the separation losses of step k - 1,
-      // then steps the aircraft and publishes positions. Each pair is checked once, by one
-      // of its two aircraft (checks_pair_at), which leaves a mark for the other: bit d - 1 of
-      // aircraft i's word says it lost separation with aircraft i + d. Separation marks are
-      // not unary, so checking step k - 1 after P's barrier rather than before step k changes
-      // nothing a step reads; feasible_steps keeps its order because Q(k) notes step k - 1
-      // before it steps to step k.
+      // then steps the aircraft and publishes positions. A loss found by aircraft i's check
+      // sets the flag of both aircraft (lanes may write the same 1 at once); the owner reads
+      // and clears its flag in Q. Checking step k - 1 after P's barrier rather than before
+      // step k changes nothing a step reads, and feasible_steps keeps its order because
+      // Q(k) notes step k - 1 before it steps to step k.
       bool checks[A];
       // Quads (wind_draw_quad) go to the last warps first: they update fewer rows.
       auto draw_normals = [&](int step) {
@@ -214,37 +227,38 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
         }
       };
       const int reach = separation_reach(n);
+      auto pair_lost = [&](int a, int i, int d) {  // of aircraft i and i + d, in the lane's sample
+        const float4 o = positions[(i + d) * kWarpLanes + lane];  // i + d < n + reach: no wrap
+        AircraftState other;
+        other.x_m = o.x;
+        other.y_m = o.y;
+        other.z_m = o.z;
+        return (o.w != 0.0f) & !separated(planning, s[a], other);
+      };
       auto check_separation = [&]() {
         for (int a = 0; a < A; ++a) {
           const int i = slot + a * warps;
           if (i >= n) continue;
-          unsigned lost = 0;  // bit d - 1: with aircraft i + d; no branches in the loop
-          if (checks[a]) {
+          if (out[a].landed_step != 0) landed_before[a] = true;
+          if (!checks[a]) continue;
+          bool any = false;  // the common case: one predicate, no stores
+          for (int d = 1; d <= reach; ++d) any |= pair_lost(a, i, d);
+          if (any) {  // which pairs: flag both aircraft of each
+            lost_flags[i * kWarpLanes + lane] = 1u;
             for (int d = 1; d <= reach; ++d) {
-              const int j = i + d < n ? i + d : i + d - n;
-              const float4 o = positions[j * kWarpLanes + lane];
-              AircraftState other;
-              other.x_m = o.x;
-              other.y_m = o.y;
-              other.z_m = o.z;
-              const bool pair_lost = (o.w != 0.0f) & !separated(planning, s[a], other) & checks_pair_at(n, i, d);
-              lost |= static_cast<unsigned>(pair_lost) << (d - 1);
+              if (pair_lost(a, i, d)) lost_flags[(i + d < n ? i + d : i + d - n) * kWarpLanes + lane] = 1u;
             }
           }
-          marks[i * kWarpLanes + lane] = lost;
-          if (out[a].landed_step != 0) landed_before[a] = true;
         }
       };
       auto note_separation = [&](int step) {  // after a barrier that follows check_separation
         for (int a = 0; a < A; ++a) {
           const int i = slot + a * warps;
-          if (!mine[a]) continue;
-          unsigned lost = marks[i * kWarpLanes + lane];  // pairs this aircraft checked
-          for (int d = 1; d <= reach; ++d) {             // pairs aircraft i - d checked
-            const int from = i - d >= 0 ? i - d : i - d + n;
-            lost |= (marks[from * kWarpLanes + lane] >> (d - 1)) & 1u;
-          }
-          if (lost != 0) note_violations(out[a], kViolSeparation, step);
+          if (i >= n) continue;
+          unsigned& flag = lost_flags[i * kWarpLanes + lane];
+          if (flag == 0u) continue;
+          if (mine[a]) note_violations(out[a], kViolSeparation, step);
+          flag = 0u;  // before the barrier that precedes the next check
         }
       };
       draw_normals(0);
@@ -255,9 +269,10 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
         if (active) {
           const real* factor = k == 0 ? factor_first : factor_next;
           for (int r = slot; r < rows; r += warps) {
-            const real* row = correlated ? factor + wind_triangle_offset(wind_row_node(pv.wind, r)) : nullptr;
-            nodes[r] = wind_row_value_from(pv.wind, k == 0, r, k % 2 == 0 ? normals_even : normals_odd,
-                                           k == 0 ? 0.0f : nodes[r], row);
+            const int node = r < rows / 2 ? r : r - rows / 2;  // wind_row_node, without the grid product
+            const real* row = correlated ? factor + wind_padded_row_offset(node) : nullptr;
+            nodes[r] = wind_row_value_from(pv.wind, k == 0, r, node, k % 2 == 0 ? normals_even : normals_odd,
+                                           k == 0 ? 0.0f : nodes[r], row, wind_padded_row_length(node));
           }
         }
         draw_normals(k + 1);
@@ -274,7 +289,10 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
                                   &follow[a]);
           }
           checks[a] = mine[a] && checks_separation(landed_before[a], out[a]);
-          positions[i * kWarpLanes + lane] = make_float4(s[a].x_m, s[a].y_m, s[a].z_m, checks[a] ? 1.0f : 0.0f);
+          if (i >= n) continue;  // slots past n hold the copies
+          const float4 at = make_float4(s[a].x_m, s[a].y_m, s[a].z_m, checks[a] ? 1.0f : 0.0f);
+          positions[i * kWarpLanes + lane] = at;
+          if (i < reach) positions[(i + n) * kWarpLanes + lane] = at;  // the copy past n
         }
         __syncthreads();
       }

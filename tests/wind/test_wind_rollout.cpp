@@ -99,11 +99,12 @@ TEST(WindRollout, ACopiedProblemOwnsItsWind) {
 
 // The GPU's rollout kernel spreads one realisation over a particle's warps: each draws some
 // quads of a step's normals (wind_draw_quad: a Philox block for two pairs where it can, pair
-// by pair where the step starts on an odd pair) and updates some rows from a packed lower
-// triangle of each factor. Drawn that way here (quads and rows visited backwards, as no
-// single warp would), every step's node values equal wind_begin / wind_advance's exactly: for
-// the correlated grid of 18 nodes, one of 9 (odd: every other step starts on an odd pair) and
-// the i.i.d. field.
+// by pair where the step starts on an odd pair) and updates some rows from a lower triangle
+// of each factor whose rows are padded with zeros to a multiple of four entries, reading as
+// many normals (past the last one, the kernel's padding: any finite value). Drawn that way
+// here (quads and rows visited backwards, as no single warp would), every step's node values
+// equal wind_begin / wind_advance's exactly: for the correlated grid of 18 nodes, one of 9
+// (odd: every other step starts on an odd pair) and the i.i.d. field.
 TEST(WindRollout, RealisationDrawnByQuadAndRowIsTheSequentialOneBitForBit) {
   WindSettings iid = test::short_scale_wind();
   iid.kind = WindKind::IidGaussian;
@@ -116,27 +117,30 @@ TEST(WindRollout, RealisationDrawnByQuadAndRowIsTheSequentialOneBitForBit) {
     const RngStream by_counter(7, RngPurpose::Disturbance, 3, 2, 11, 5);
     const int rows = wind_rows(m), n = rows / 2;
     ASSERT_GT(rows, 0);
-    // The factors as packed lower triangles, as the kernel keeps them in shared memory.
+    // The factors as padded lower triangles, as the kernel keeps them in shared memory.
     std::vector<real> q0_packed, q_packed;
     if (m.kind == WindKind::Correlated) {
       for (int node = 0; node < n; ++node) {
-        ASSERT_EQ(static_cast<int>(q0_packed.size()), wind_triangle_offset(node));
-        for (int j = 0; j <= node; ++j) {
-          q0_packed.push_back(m.q0[node * n + j]);
-          q_packed.push_back(m.q[node * n + j]);
+        ASSERT_EQ(static_cast<int>(q0_packed.size()), wind_padded_row_offset(node));
+        for (int j = 0; j < wind_padded_row_length(node); ++j) {
+          q0_packed.push_back(j <= node ? m.q0[node * n + j] : 0.0f);
+          q_packed.push_back(j <= node ? m.q[node * n + j] : 0.0f);
         }
       }
+      ASSERT_EQ(static_cast<int>(q0_packed.size()), wind_padded_row_offset(n));
     }
     WindState expect;
-    std::vector<real> normals(static_cast<std::size_t>(rows)), nodes(static_cast<std::size_t>(rows), 0.0f);
+    constexpr real kPadding = 1.0e3f;  // past the normals: multiplied only by the rows' zeros
+    std::vector<real> normals(static_cast<std::size_t>(rows + 3), kPadding), nodes(static_cast<std::size_t>(rows), 0.0f);
     for (int k = 0; k < 6; ++k) {
       if (k == 0) wind_begin(m, sequential, expect);
       else wind_advance(m, sequential, expect);
       for (int q = wind_quads_per_step(m) - 1; q >= 0; --q) wind_draw_quad(m, by_counter, k, q, normals.data());
       for (int r = rows - 1; r >= 0; --r) {
         const std::vector<real>& factor = k == 0 ? q0_packed : q_packed;
-        const real* row = factor.empty() ? nullptr : factor.data() + wind_triangle_offset(wind_row_node(m, r));
-        nodes[r] = wind_row_value_from(m, k == 0, r, normals.data(), nodes[r], row);
+        const int node = wind_row_node(m, r);
+        const real* row = factor.empty() ? nullptr : factor.data() + wind_padded_row_offset(node);
+        nodes[r] = wind_row_value_from(m, k == 0, r, node, normals.data(), nodes[r], row, wind_padded_row_length(node));
       }
       for (int r = 0; r < n; ++r) {
         ASSERT_EQ(nodes[r], expect.u_mps[r]) << "step " << k << " node " << r;
