@@ -7,3 +7,12 @@
 #else
 #define TMA_HD
 #endif
+
+/// TMA_ROLLED_LOOP before a loop keeps nvcc from unrolling it (for short loops of runtime
+/// length, where the unrolled prologue costs more than it saves); the host compiler sees
+/// nothing.
+#if defined(__CUDA_ARCH__)
+#define TMA_ROLLED_LOOP _Pragma("unroll 1")
+#else
+#define TMA_ROLLED_LOOP
+#endif

@@ -120,6 +120,20 @@ class RngStream {
     out[3] = n3;
   }
 
+  /// On a fresh stream that draws only normals: skips the first `count`, so that the next
+  /// normal() returns value `count` of the sequence (the GPU's threads each take one
+  /// aircraft's part of a particle's perturbation stream this way).
+  TMA_HD void skip_normals(std::uint32_t count) {
+    const std::uint32_t words = 2 * (count / 2);  // each pair takes two words
+    block_ = words / 4;
+    used_ = 4;
+    if (words % 4 != 0) {  // the pair starts halfway through a block
+      refill();
+      used_ = 2;
+    }
+    if (count % 2 != 0) static_cast<void>(normal());  // keeps the pair's second value
+  }
+
   /// Block i of the stream: four 32-bit words.
   TMA_HD Philox4x32 block(std::uint32_t i) const {
     return philox4x32_10(Philox4x32{{i, base_[0], base_[1], base_[2]}}, k0_, k1_);

@@ -24,6 +24,9 @@ TMA_HD inline Control uniform_control(const EnvelopeLimits& e, RngStream& rng) {
   return c;
 }
 
+/// Normals perturb_control draws: throttle, bank, climb.
+constexpr int kNormalsPerPerturbation = 3;
+
 /// Adds Gaussian white noise and clips to the bounds (Algorithm 1 line "perturb").
 TMA_HD inline Control perturb_control(const EnvelopeLimits& e, const PerturbationSigma& p,
                                       Control c, RngStream& rng) {

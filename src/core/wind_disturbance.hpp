@@ -44,13 +44,9 @@ TMA_HD inline int wind_row_node(const WindModel& m, int r) {
 /// multiple of four (the GPU's copy in shared memory): node + 1 rounded up.
 TMA_HD inline int wind_padded_row_length(int node) { return (node + 4) / 4 * 4; }
 
-/// Offset of row `node` in that padded triangle: rows 4g .. 4g + 3 hold 4 (g + 1) entries
-/// each, so the rows before group g hold 16 (1 + .. + g) = 8 g (g + 1). The offset of row n
-/// is the size of an n-row triangle.
-TMA_HD inline int wind_padded_row_offset(int node) {
-  const int g = node / 4;
-  return 8 * g * (g + 1) + (node - 4 * g) * 4 * (g + 1);
-}
+/// Row stride of that copy: n rounded up to a multiple of four, so that every row starts on
+/// a 16-byte boundary (row `node` at node * stride; entries past its padded length unused).
+TMA_HD inline int wind_padded_row_stride(int n) { return (n + 3) / 4 * 4; }
 
 /// New value of row r from its current value and this step's normals (wind_normals_per_step
 /// of them, in draw order), with `factor_row` the row of the factor this step uses: row
@@ -68,6 +64,7 @@ TMA_HD inline real wind_row_value_from(const WindModel& m, bool first_step, int 
   const real* v = normals + (r - node);  // v_X or v_Y: the component's first normal
   real acc = first_step ? 0.0f : m.a * current;
   int j = 0;
+  TMA_ROLLED_LOOP
   for (; j + 4 <= count; j += 4) {
     acc += factor_row[j] * v[j];
     acc += factor_row[j + 1] * v[j + 1];

@@ -84,10 +84,12 @@ __global__ void init_controls_kernel(ProblemView pv, int particles, int warm_par
 /// samples share them. The trigonometry is stored for the rollouts that leave the track.
 __global__ void air_track_kernel(ProblemView pv, const Control* controls, int particles, ControlTrig* trig,
                                  AirTrackStep* tracks) {
+  // Aircraft-major threads: a warp's 32 particles fly the same aircraft, so they take the
+  // same branches (role, configuration, thrust segment).
   const int at = blockIdx.x * blockDim.x + threadIdx.x;
   const int n = pv.n_aircraft, h = pv.model.horizon;
   if (at >= particles * n) return;
-  const int particle = at / n, i = at % n;
+  const int i = at / particles, particle = at % particles;
   const std::size_t base = static_cast<std::size_t>(particle) * n * h;
   const std::size_t own = base + static_cast<std::size_t>(i) * h;
   for (int k = 0; k < h; ++k) trig[own + k] = control_trig(controls[own + k]);
@@ -194,20 +196,22 @@ __global__ void cdf_kernel(const double* log_w, const double* survival, int part
 __global__ void resample_perturb_kernel(ProblemView pv, int particles, std::uint64_t seed, std::uint32_t update,
                                         int iteration, PerturbationSigma sigma, const double* cdf,
                                         const Control* src, Control* dst) {
-  const int l = blockIdx.x * blockDim.x + threadIdx.x;
-  if (l >= particles) return;
+  // One thread per (particle, aircraft), aircraft-major: a warp searches one aircraft's CDF.
+  // The CPU draws a particle's perturbations from one stream, aircraft after aircraft, three
+  // normals a control; this thread starts at its aircraft's first (skip_normals).
+  const int at = blockIdx.x * blockDim.x + threadIdx.x;
   const int n = pv.n_aircraft, h = pv.model.horizon;
+  if (at >= particles * n) return;
+  const int i = at / particles, l = at % particles;
   RngStream rng(seed, RngPurpose::Perturbation, update, static_cast<std::uint32_t>(iteration),
                 static_cast<std::uint32_t>(l), 0);
-  for (int i = 0; i < n; ++i) {
-    const double* c = cdf + static_cast<std::size_t>(i) * particles;
-    RngStream r(seed, RngPurpose::Resampling, update, static_cast<std::uint32_t>(iteration), 0,
-                static_cast<std::uint32_t>(i));
-    const int a = systematic_ancestor(c, particles, r.uniform(), l);
-    const Control* from = src + static_cast<std::size_t>(a) * n * h + i * h;
-    Control* to = dst + static_cast<std::size_t>(l) * n * h + i * h;
-    for (int k = 0; k < h; ++k) to[k] = perturb_control(pv.model.envelope, sigma, from[k], rng);
-  }
+  rng.skip_normals(static_cast<std::uint32_t>(kNormalsPerPerturbation * h * i));
+  RngStream r(seed, RngPurpose::Resampling, update, static_cast<std::uint32_t>(iteration), 0,
+              static_cast<std::uint32_t>(i));
+  const int a = systematic_ancestor(cdf + static_cast<std::size_t>(i) * particles, particles, r.uniform(), l);
+  const Control* from = src + static_cast<std::size_t>(a) * n * h + i * h;
+  Control* to = dst + static_cast<std::size_t>(l) * n * h + i * h;
+  for (int k = 0; k < h; ++k) to[k] = perturb_control(pv.model.envelope, sigma, from[k], rng);
 }
 
 int blocks_for(int count, int threads) { return (count + threads - 1) / threads; }
@@ -423,7 +427,7 @@ BackendStatus CudaBackend::resample_and_perturb(int iteration) {
                                     m.settings.infeasible_survival_gain, m.cdf.get());
   TMA_TRY(check(cudaGetLastError(), "cdf_kernel launch"));
   const int tpb = m.threads_per_particle_kernel;
-  resample_perturb_kernel<<<blocks_for(m.settings.particles, tpb), tpb>>>(
+  resample_perturb_kernel<<<blocks_for(m.settings.particles * m.n, tpb), tpb>>>(
       m.view, m.settings.particles, m.settings.seed, m.update, iteration, m.settings.perturbation, m.cdf.get(),
       m.controls.get(), m.scratch.get());
   TMA_TRY(check(cudaGetLastError(), "resample_perturb_kernel launch"));

@@ -70,12 +70,14 @@ __host__ __device__ inline int shared_float4_per_particle(const WindModel& m, in
 }
 
 /// Shared memory of the block's copy of the correlated field's factors, in float4: Q-hat
-/// then Q as lower triangles with rows padded to four entries (wind_padded_row_offset), so
-/// that a row's dot product runs in whole passes of four. Every row update reads them, and
-/// from shared memory all 32 lanes of a warp read the same word at once.
+/// then Q, lower triangles whose rows are padded with zeros to four entries and start every
+/// wind_padded_row_stride floats, so that a row's dot product runs in whole passes of four.
+/// Every row update reads them, and from shared memory all 32 lanes of a warp read the same
+/// word at once.
 __host__ __device__ inline int shared_float4_for_factors(const WindModel& m) {
   if (m.kind != WindKind::Correlated) return 0;
-  return 2 * wind_padded_row_offset(wind_grid_size(m.grid)) / 4;
+  const int n = wind_grid_size(m.grid);
+  return 2 * n * wind_padded_row_stride(n) / 4;
 }
 
 /// The layout for n aircraft with about `block_size` threads per block and at most
@@ -122,11 +124,12 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
   // The factors' triangles, copied once per block (every row update reads them).
   real* const factors = reinterpret_cast<real*>(shared);
   const bool correlated = pv.wind.kind == WindKind::Correlated;
-  const int triangle = correlated ? wind_padded_row_offset(wind_grid_size(pv.wind.grid)) : 0;
+  const int n_grid = wind_grid_size(pv.wind.grid);
+  const int row_stride = wind_padded_row_stride(n_grid);
+  const int triangle = correlated ? n_grid * row_stride : 0;
   if (correlated) {  // read first after the first block barrier below
-    const int n_grid = wind_grid_size(pv.wind.grid);
     for (int node = 0; node < n_grid; ++node) {
-      const int at = wind_padded_row_offset(node);
+      const int at = node * row_stride;
       for (int j = threadIdx.x; j < wind_padded_row_length(node); j += blockDim.x) {
         factors[at + j] = j <= node ? pv.wind.q0[node * n_grid + j] : 0.0f;
         factors[triangle + at + j] = j <= node ? pv.wind.q[node * n_grid + j] : 0.0f;
@@ -270,7 +273,7 @@ __global__ void __launch_bounds__(kMaxRolloutThreads)
           const real* factor = k == 0 ? factor_first : factor_next;
           for (int r = slot; r < rows; r += warps) {
             const int node = r < rows / 2 ? r : r - rows / 2;  // wind_row_node, without the grid product
-            const real* row = correlated ? factor + wind_padded_row_offset(node) : nullptr;
+            const real* row = correlated ? factor + node * row_stride : nullptr;
             nodes[r] = wind_row_value_from(pv.wind, k == 0, r, node, k % 2 == 0 ? normals_even : normals_odd,
                                            k == 0 ? 0.0f : nodes[r], row, wind_padded_row_length(node));
           }

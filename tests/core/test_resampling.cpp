@@ -84,5 +84,20 @@ TEST(Random, NormalsHaveUnitVarianceAndStreamsDiffer) {
   EXPECT_LT(same, 5);
 }
 
+// The GPU perturbs each (particle, aircraft) in its own thread, starting its particle's
+// stream at the aircraft's first normal: skip_normals(count) then gives the sequence's values
+// from `count` on, at every offset within Philox's blocks of two pairs (odd counts, the
+// middle of a block, block boundaries).
+TEST(Random, SkippedStreamContinuesTheSequenceFromAnyCount) {
+  RngStream sequential(3, RngPurpose::Perturbation, 2, 9, 41, 0);
+  std::vector<real> values;
+  for (int j = 0; j < 40; ++j) values.push_back(sequential.normal());
+  for (int count = 0; count < 20; ++count) {
+    RngStream skipped(3, RngPurpose::Perturbation, 2, 9, 41, 0);
+    skipped.skip_normals(static_cast<std::uint32_t>(count));
+    for (int j = count; j < count + 20; ++j) ASSERT_EQ(skipped.normal(), values[static_cast<std::size_t>(j)]) << count;
+  }
+}
+
 }  // namespace
 }  // namespace tma

@@ -4,6 +4,7 @@
 // draw it (normals by counter, rows in any order) is the CPU's, bit for bit.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -117,17 +118,20 @@ TEST(WindRollout, RealisationDrawnByQuadAndRowIsTheSequentialOneBitForBit) {
     const RngStream by_counter(7, RngPurpose::Disturbance, 3, 2, 11, 5);
     const int rows = wind_rows(m), n = rows / 2;
     ASSERT_GT(rows, 0);
-    // The factors as padded lower triangles, as the kernel keeps them in shared memory.
+    // The factors as padded lower triangles, as the kernel keeps them in shared memory
+    // (entries past a row's padded length are unused: NaN here).
+    const int stride = wind_padded_row_stride(n);
     std::vector<real> q0_packed, q_packed;
     if (m.kind == WindKind::Correlated) {
+      q0_packed.assign(static_cast<std::size_t>(n * stride), std::nanf(""));
+      q_packed = q0_packed;
       for (int node = 0; node < n; ++node) {
-        ASSERT_EQ(static_cast<int>(q0_packed.size()), wind_padded_row_offset(node));
+        ASSERT_LE(wind_padded_row_length(node), stride);
         for (int j = 0; j < wind_padded_row_length(node); ++j) {
-          q0_packed.push_back(j <= node ? m.q0[node * n + j] : 0.0f);
-          q_packed.push_back(j <= node ? m.q[node * n + j] : 0.0f);
+          q0_packed[static_cast<std::size_t>(node * stride + j)] = j <= node ? m.q0[node * n + j] : 0.0f;
+          q_packed[static_cast<std::size_t>(node * stride + j)] = j <= node ? m.q[node * n + j] : 0.0f;
         }
       }
-      ASSERT_EQ(static_cast<int>(q0_packed.size()), wind_padded_row_offset(n));
     }
     WindState expect;
     constexpr real kPadding = 1.0e3f;  // past the normals: multiplied only by the rows' zeros
@@ -139,7 +143,7 @@ TEST(WindRollout, RealisationDrawnByQuadAndRowIsTheSequentialOneBitForBit) {
       for (int r = rows - 1; r >= 0; --r) {
         const std::vector<real>& factor = k == 0 ? q0_packed : q_packed;
         const int node = wind_row_node(m, r);
-        const real* row = factor.empty() ? nullptr : factor.data() + wind_padded_row_offset(node);
+        const real* row = factor.empty() ? nullptr : factor.data() + node * stride;
         nodes[r] = wind_row_value_from(m, k == 0, r, node, normals.data(), nodes[r], row, wind_padded_row_length(node));
       }
       for (int r = 0; r < n; ++r) {
