@@ -172,19 +172,25 @@ TMA_HD inline CostBreakdown rollout_aircraft_costs(const ProblemView& pv, int i,
 /// past a failed constraint: a sample that follows it fails at the same step and stops.
 TMA_HD inline void air_track(const ProblemView& pv, int i, const Control* controls, const ControlTrig* trig,
                              AirTrackStep* steps) {
-  const AircraftTask& t = pv.tasks[i];
-  const PerformanceParams& perf = pv.perf[t.perf_index];
+  // The task and performance by value, and one store of each step: on the GPU a store
+  // through `steps` may alias anything read through a pointer, which would otherwise be
+  // read again from memory after every field written.
+  const AircraftTask t = pv.tasks[i];
+  const PerformanceParams perf = pv.perf[t.perf_index];
   const real dt = pv.model.dt_s;
   AircraftState s = t.initial;
   for (int k = 0; k < pv.model.horizon; ++k) {
     const int at = i * pv.model.horizon + k;
-    const ControlTrig ct = trig != nullptr ? trig[at] : control_trig(controls[at]);
+    const Control c = controls[at];
+    const ControlTrig ct = trig != nullptr ? trig[at] : control_trig(c);
     const real t_s = pv.start_time_s + static_cast<real>(k) * dt;
     const Wind w = wind_nominal_at(pv.wind.nominal, s.z_m, t_s);
-    steps[k].config = aero_config_for(pv.model.approach, t.role, pv.arrival_runway, s);
-    steps[k].air = step_air(perf, steps[k].config, s, controls[at], ct, dt);
-    s = step_with_wind(s, steps[k].air, w, dt).next;
-    steps[k].envelope_violations = step_envelope_violations(pv, perf, controls[at], s);
+    AirTrackStep step;
+    step.config = aero_config_for(pv.model.approach, t.role, pv.arrival_runway, s);
+    step.air = step_air(perf, step.config, s, c, ct, dt);
+    s = step_with_wind(s, step.air, w, dt).next;
+    step.envelope_violations = step_envelope_violations(pv, perf, c, s);
+    steps[k] = step;
   }
 }
 

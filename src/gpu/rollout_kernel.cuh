@@ -33,9 +33,13 @@ constexpr unsigned kFullWarp = 0xffffffffu;
 /// Floor of J_T before the log, as on the CPU.
 constexpr double kMinRolloutScore = 1e-30;
 
-/// Largest block: the kernel is compiled for it (at most 64 registers a thread), so any
-/// particle's warps fit in one block.
+/// Largest block: any particle's warps fit in one (TMA_ROLLOUT_REGISTERS allows it).
 constexpr int kMaxRolloutThreads = 1024;
+/// Registers a rollout thread may use: 48 lets 4 blocks of 320 threads (N = 10) share a
+/// multiprocessor instead of 3 at 64, which was 1.8 % faster on an H100 (321.7 against
+/// 327.5 ms per update, one run) despite about 200 bytes of spills; 48 x 1024 threads
+/// still fit one multiprocessor's 64 K registers.
+#define TMA_ROLLOUT_REGISTERS 48
 
 /// How one particle's aircraft map onto warps.
 struct RolloutLayout {
@@ -107,7 +111,7 @@ inline RolloutLayout rollout_layout(int n_aircraft, int block_size, const WindMo
 /// XORWOW instead of the core engine's Philox (a separate kernel, so the default one keeps
 /// its registers).
 template <int A, bool Xorwow>
-__global__ void __launch_bounds__(kMaxRolloutThreads)
+__global__ void __maxnreg__(TMA_ROLLOUT_REGISTERS)
     rollout_kernel(ProblemView pv, RolloutLayout layout, const Control* controls, const ControlTrig* trig, const AirTrackStep* tracks,
                    int particles, std::uint64_t seed, std::uint32_t update, int iteration, int samples, double* log_w,
                    double* survival) {
