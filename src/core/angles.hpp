@@ -23,8 +23,8 @@ TMA_HD inline real wrap_pi(real a) {
 /// atan2 for the rollout loop: the same instructions on the CPU and the GPU (libm's and
 /// CUDA's differ, and both are far slower). The quotient of the smaller by the larger
 /// magnitude is reduced to |u| <= tan(pi/8), in one division, and atan(u) taken from Cephes'
-/// single-precision polynomial (S. Moshier, atanf.c); the octant then sets the angle. Within 3e-7 rad of
-/// std::atan2 (tests/core, Angles); atan2(0, 0) = 0; NaN in, NaN out.
+/// single-precision polynomial (S. Moshier, atanf.c); the octant then sets the angle. Within
+/// 3e-7 rad of std::atan2 (tests/core, Angles); atan2(0, 0) = 0; NaN in, NaN out.
 TMA_HD inline real fast_atan2(real y, real x) {
   if (x != x || y != y) return x + y;  // NaN (a diverged state) stays NaN
   const real ax = std::fabs(x), ay = std::fabs(y);

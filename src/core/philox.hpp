@@ -140,7 +140,6 @@ class RngStream {
   }
 
  private:
-
   TMA_HD void refill() {
     buf_ = block(block_++);
     used_ = 0;

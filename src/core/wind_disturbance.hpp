@@ -34,11 +34,12 @@ TMA_HD inline int wind_normals_per_step(const WindModel& m) {
 /// v_mps[r - nodes].
 TMA_HD inline int wind_rows(const WindModel& m) { return wind_normals_per_step(m); }
 
-/// Node of row r (u rows first, then v rows).
-TMA_HD inline int wind_row_node(const WindModel& m, int r) {
-  const int n = wind_grid_size(m.grid);
-  return r < n ? r : r - n;  // r < 2n; a compare, not an integer division
-}
+/// Node of row r among `nodes` nodes (u rows first, then v rows): r < 2 nodes; a compare,
+/// not an integer division. The GPU's row loop calls it with its own node count.
+TMA_HD inline int wind_row_node_among(int nodes, int r) { return r < nodes ? r : r - nodes; }
+
+/// Node of row r of the model's realisation.
+TMA_HD inline int wind_row_node(const WindModel& m, int r) { return wind_row_node_among(wind_rows(m) / 2, r); }
 
 /// Entries of row `node` of a factor's lower triangle with its rows padded with zeros to a
 /// multiple of four (the GPU's copy in shared memory): node + 1 rounded up.

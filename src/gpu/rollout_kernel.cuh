@@ -276,7 +276,7 @@ __global__ void __maxnreg__(TMA_ROLLOUT_REGISTERS)
         if (active) {
           const real* factor = k == 0 ? factor_first : factor_next;
           for (int r = slot; r < rows; r += warps) {
-            const int node = r < rows / 2 ? r : r - rows / 2;  // wind_row_node, without the grid product
+            const int node = wind_row_node_among(rows / 2, r);
             const real* row = correlated ? factor + node * row_stride : nullptr;
             nodes[r] = wind_row_value_from(pv.wind, k == 0, r, node, k % 2 == 0 ? normals_even : normals_odd,
                                            k == 0 ? 0.0f : nodes[r], row, wind_padded_row_length(node));
