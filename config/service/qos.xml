@@ -89,14 +89,21 @@
       </qos>
     </data_reader>
 
-    <!-- Frame markers of a source that sends in frames (lockstep). -->
+    <!-- Frame markers of a source that sends in frames (lockstep). The latest is kept for
+         late joiners: matching is discovered by each side on its own, so a source that sees
+         the service's reader and writes frame 0 may do so before that reader has matched the
+         source's writer. A VOLATILE reader then never got frame 0, and both sides waited
+         (3 hangs in 30 lockstep runs on a loaded 2-core machine). With TRANSIENT_LOCAL the
+         reader gets the marker when it matches; a restarted service likewise gets the frame
+         its source waits on. One is enough: a lockstep source writes the next frame only
+         after the service has answered this one, and the service skips repeats. -->
     <data_writer profile_name="tma_frames_writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration><sec>1</sec></lease_duration>
@@ -110,7 +117,7 @@
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
           <lease_duration><sec>1</sec></lease_duration>

@@ -42,10 +42,14 @@ LockstepRun run_lockstep(int domain, const std::string& scenario, const std::str
   LockstepRun r;
   auto advisord =
       start_advisord(domain, "lockstep_advisord", {"--lockstep", "--quiet", "--solver", solver}, service);
-  auto plant = start_plant(domain, scenario, "lockstep_plant", {"--lockstep", "--quiet", "--solver", solver});
+  // A step that gets no answer ends the plant's run with an error well before `limit`.
+  auto plant = start_plant(domain, scenario, "lockstep_plant",
+                           {"--lockstep", "--quiet", "--solver", solver, "--step-timeout", "30"});
   const std::optional<int> plant_rc = plant->wait_for_exit(limit);
   r.plant_output = plant->output();
   EXPECT_TRUE(plant_rc) << "tma-plant did not finish\n" << r.plant_output;
+  EXPECT_EQ(r.plant_output.find("did not all arrive"), std::string::npos)
+      << r.plant_output << "\n--- tma-advisord ---\n" << advisord->output();
   advisord->signal(SIGTERM);
   const std::optional<int> adv_rc = advisord->wait_for_exit(10s);
   EXPECT_TRUE(adv_rc) << "tma-advisord did not stop on SIGTERM\n" << advisord->output();
