@@ -1,11 +1,13 @@
 // The full loop across processes (tma-advisord + tma-plant over Fast DDS on loopback, own
-// domain ids 121-122): in lockstep it reproduces tma-sim bit for bit; in real time, on an
-// accelerated clock, every active aircraft gets an advisory every interval and the traffic
-// lands and leaves with no separation loss.
+// domain ids 121, 122, 126, 127): in lockstep it reproduces tma-sim bit for bit, and goes on
+// after the service is killed and restarted; in real time, on an accelerated clock, every
+// active aircraft gets an advisory every interval and the traffic lands and leaves with no
+// separation loss.
 #include <gtest/gtest.h>
 
 #include <csignal>
 #include <regex>
+#include <thread>
 
 #include "core/trajectory_digest.hpp"
 #include "harness.hpp"
@@ -90,6 +92,39 @@ TEST(ClosedLoopDds, LockstepReproducesTmaSimBitForBit) {
   EXPECT_EQ(r.sim.landed, 2);
   EXPECT_EQ(r.sim.exited, 2);
   EXPECT_NE(r.plant_output.find("total: 2 landed, 2 exited, 0 failed"), std::string::npos) << r.plant_output;
+}
+
+// The frame a lockstep source waits on is kept for late joiners, so a service killed mid-run
+// and started again answers it, and the run goes on to the end instead of stopping at that
+// step (the plan book starts empty, so the traffic flies differently from tma-sim: not bit
+// for bit).
+TEST(ClosedLoopDds, LockstepRunGoesOnAfterTheServiceIsKilledAndRestarted) {
+  const int domain = 127;
+  const std::vector<std::string> service_args{"--lockstep", "--solver", kSolver};
+  auto first = start_advisord(domain, "lockstep_restart_advisord_1", service_args);
+  auto plant = start_plant(domain, kScenario, "lockstep_restart_plant",
+                           {"--lockstep", "--solver", kSolver, "--step-timeout", "30"});
+  const auto until = std::chrono::steady_clock::now() + 60s;
+  while (plant->output().find("step    5 ") == std::string::npos && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(1ms);
+  }
+  first->signal(SIGKILL);
+  ASSERT_TRUE(first->wait_for_exit(5s));
+  ASSERT_FALSE(plant->wait_for_exit(0ms)) << "the run ended before the service was killed\n" << plant->output();
+  auto again = start_advisord(domain, "lockstep_restart_advisord_2", service_args);
+  const std::optional<int> plant_rc = plant->wait_for_exit(120s);
+  ASSERT_TRUE(plant_rc) << "tma-plant did not finish\n" << plant->output();
+  again->signal(SIGTERM);
+  EXPECT_TRUE(again->wait_for_exit(10s));
+  const std::string out = plant->output();
+  EXPECT_EQ(*plant_rc, 0) << out << "\n--- restarted tma-advisord ---\n" << again->output();
+  EXPECT_EQ(out.find("did not all arrive"), std::string::npos) << out;
+  EXPECT_NE(out.find("total: 2 landed, 2 exited, 0 failed"), std::string::npos) << out;
+  // The restarted service's first update is the frame the plant was waiting on, not 0.
+  std::smatch m;
+  const std::string service_out = again->output();
+  ASSERT_TRUE(std::regex_search(service_out, m, std::regex("update +([0-9]+) +active"))) << service_out;
+  EXPECT_GE(std::stoi(m[1].str()), 5) << service_out;
 }
 
 TEST(ClosedLoopDds, RealTimeLoopAdvisesEveryActiveAircraftEveryInterval) {
