@@ -59,6 +59,10 @@ class MpcController {
   UpdateResult update(std::uint32_t update_index, const std::vector<ActiveAircraft>& aircraft,
                       std::optional<SteadyTime> deadline = std::nullopt);
 
+  /// Forgets every previous plan: the next update warm-starts nobody, as the first one (a
+  /// new run of a lockstep source, whose aircraft may have the last run's ids).
+  void forget_plans() { previous_.clear(); }
+
   /// The previous plan of an aircraft shifted by `steps` (last control repeated), if any.
   std::optional<std::vector<Control>> shifted_plan(const std::string& id, int steps) const;
 

@@ -121,18 +121,27 @@ void AdvisoryService::run_realtime() {
     missed_ticks_ = clock.skipped_total();
     if (stop_.wait_until(tick.at)) return;
     update(static_cast<std::uint32_t>(tick.index), picture_->take_active(tick.at, silence), tick.at + budget,
-           tick.at + publish);
+           tick.at + publish, false);
     if (options_.max_updates && updates_done_ >= *options_.max_updates) return;
   }
 }
 
 void AdvisoryService::run_lockstep() {
-  std::optional<std::uint32_t> last;
+  std::optional<std::uint32_t> last;  // the last frame advised, of run `run`
+  std::uint64_t run = 0;
   spdlog::info("lockstep: waiting for frames on '{}'", config_.dds.topics.frames);
   while (!stop_.requested()) {
     std::optional<dds::FrameMessage> f = frames_.pop(steady_clock::now() + kStopSlice);
     if (!f) continue;
-    if (last && f->frame <= *last) continue;  // a repeated frame: already advised
+    // A frame of the same run at or before the last is a repeat (the latest frame is kept
+    // for late joiners, so a re-match delivers it again): already advised.
+    if (last && f->run == run && f->frame <= *last) continue;
+    const bool new_run = last && f->run != run;
+    if (new_run) {
+      spdlog::info("frame {}: a new run of the source (the last ended at frame {}): its plans are forgotten",
+                   f->frame, *last);
+      plans_.clear();
+    }
     const SteadyTime give_up = steady_clock::now() + duration_cast<nanoseconds>(duration<double>(config_.clock.frame_wait_s));
     bool complete = false;
     while (!complete && !stop_.requested() && steady_clock::now() < give_up) {
@@ -140,8 +149,9 @@ void AdvisoryService::run_lockstep() {
     }
     if (stop_.requested()) return;
     if (!complete) spdlog::warn("frame {}: not every listed state arrived within {} s", f->frame, config_.clock.frame_wait_s);
-    update(f->frame, picture_->take_frame(f->ids, f->time_s), std::nullopt, std::nullopt);
+    update(f->frame, picture_->take_frame(f->ids, f->time_s), std::nullopt, std::nullopt, new_run);
     last = f->frame;
+    run = f->run;
     if (options_.max_updates && updates_done_ >= *options_.max_updates) return;
   }
 }
@@ -165,7 +175,8 @@ std::vector<ActiveAircraft> AdvisoryService::controller_input(const std::vector<
 }
 
 void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& all_tracks,
-                             std::optional<SteadyTime> budget_end, std::optional<SteadyTime> publish_by) {
+                             std::optional<SteadyTime> budget_end, std::optional<SteadyTime> publish_by,
+                             bool new_run) {
   const SteadyTime started = steady_clock::now();
   // The problem holds at most kMaxAircraft; the rest (first seen last) are advised to hold.
   const std::size_t n_solved = std::min<std::size_t>(all_tracks.size(), static_cast<std::size_t>(kMaxAircraft));
@@ -176,7 +187,7 @@ void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& all_trac
   const std::vector<Track> tracks(all_tracks.begin(), all_tracks.begin() + static_cast<long>(n_solved));
 
   std::optional<SolveOutcome> out;
-  if (worker_->submit(SolveJob{k, controller_input(tracks), budget_end})) {
+  if (worker_->submit(SolveJob{k, controller_input(tracks), budget_end, new_run})) {
     warned_busy_ = false;
     out = worker_->wait(k, publish_by);
     if (!out) spdlog::warn("update {}: solve not done by the publication deadline: fallback advisories", k);

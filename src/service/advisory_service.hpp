@@ -48,8 +48,10 @@ class AdvisoryService {
   void run_realtime();
   void run_lockstep();
   /// One update: solve (or fall back), publish advisories and status.
+  /// `new_run`: a lockstep source started a new run, so no plan of the last one is shifted
+  /// or warm-started.
   void update(std::uint32_t k, const std::vector<Track>& tracks, std::optional<SteadyTime> budget_end,
-              std::optional<SteadyTime> publish_by);
+              std::optional<SteadyTime> publish_by, bool new_run);
   std::vector<ActiveAircraft> controller_input(const std::vector<Track>& tracks) const;
   void publish(std::vector<dds::AdvisoryMessage>& advisories);
   bool wait_for_first_sample();

@@ -26,6 +26,9 @@ class PlanBook {
   /// Forgets aircraft that are not in `ids` (landed, exited, lost).
   void keep_only(const std::vector<std::string>& ids);
 
+  /// Forgets every plan (a new run of a lockstep source).
+  void clear() { plans_.clear(); }
+
  private:
   struct Entry {
     std::uint32_t update = 0;

@@ -58,6 +58,7 @@ void SolveWorker::run() {
     SolveOutcome out;
     out.update = job.update;
     try {
+      if (job.new_run) controller_->forget_plans();
       out.result = controller_->update(job.update, job.aircraft, job.deadline);
     } catch (const std::exception& e) {
       // A bad problem must not take the service down: the loop publishes fallbacks.

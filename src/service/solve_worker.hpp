@@ -22,6 +22,7 @@ struct SolveJob {
   std::uint32_t update = 0;
   std::vector<ActiveAircraft> aircraft;
   std::optional<SteadyTime> deadline;  ///< the optimiser's budget (anytime stop); none: run to J_max
+  bool new_run = false;  ///< forget the controller's plans first (MpcController::forget_plans)
 };
 
 struct SolveOutcome {

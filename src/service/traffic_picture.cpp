@@ -73,6 +73,11 @@ std::optional<RejectReason> TrafficPicture::offer(const dds::StateMessage& m, St
 void TrafficPicture::remove(const std::string& id) {
   std::lock_guard<std::mutex> lock(mutex_);
   tracks_.erase(id);
+  forget_time_if_empty();
+}
+
+void TrafficPicture::forget_time_if_empty() {
+  if (tracks_.empty()) newest_time_s_.reset();
 }
 
 std::vector<Track> TrafficPicture::take_active(SteadyTime now, std::chrono::nanoseconds max_silence) {
@@ -91,6 +96,7 @@ std::vector<Track> TrafficPicture::take_active(SteadyTime now, std::chrono::nano
     }
     ++it;
   }
+  forget_time_if_empty();
   std::sort(out.begin(), out.end(), [](const Track& a, const Track& b) { return a.order < b.order; });
   return out;
 }

@@ -64,6 +64,9 @@ class TrafficPicture {
   std::optional<RejectReason> offer(const dds::StateMessage& m, SteadyTime received_at);
 
   /// The source says the aircraft is gone (DDS disposal): it leaves the picture at once.
+  /// A picture left empty, by this or by take_active, forgets its time (the newest sample's,
+  /// which staleness is judged against): a source that starts again from an earlier time,
+  /// such as the next run of a lockstep source or a replay started over, is then not stale.
   void remove(const std::string& id);
 
   /// Aircraft heard within `max_silence` of `now`, in first-seen order; clears their
@@ -100,7 +103,9 @@ class TrafficPicture {
   std::set<std::pair<std::string, int>> logged_;  ///< (id, reason) already logged
   std::map<std::string, TypeInfo> types_;         ///< resolution per ICAO type
   std::uint64_t next_order_ = 0;
-  std::optional<double> newest_time_s_;
+  std::optional<double> newest_time_s_;  ///< none while the picture is empty
+
+  void forget_time_if_empty();
 };
 
 } // namespace tma::service

@@ -240,10 +240,11 @@ TEST(DdsStatusConversion, RoundTrip) {
 }
 
 TEST(DdsFrameConversion, RoundTripKeepsTheOrder) {
-  FrameMessage f{"tma-plant", 12, 120.0, {"WEST", "EAST", "ARR01"}};
+  FrameMessage f{"tma-plant", 0x8000000000000001ull, 12, 120.0, {"WEST", "EAST", "ARR01"}};
   ASSERT_EQ(check_bounds(f), "");
   const FrameMessage b = from_idl(to_idl(f));
   EXPECT_EQ(b.source, "tma-plant");
+  EXPECT_EQ(b.run, 0x8000000000000001ull);
   EXPECT_EQ(b.frame, 12u);
   EXPECT_EQ(b.time_s, 120.0);
   EXPECT_EQ(b.ids, f.ids);

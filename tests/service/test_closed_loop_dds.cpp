@@ -28,37 +28,47 @@ std::string printed_digest(const std::string& output) {
 }
 
 /// Runs tma-advisord and tma-plant in lockstep on `scenario` with `solver` for both, and the
-/// same in one process (tma-sim's simulate); returns both digests and the plant's output.
+/// same in one process (tma-sim's simulate); returns the digests and the plant's output.
 struct LockstepRun {
   std::string dds_digest;
   std::string sim_digest;
   std::string plant_output;
+  std::vector<std::string> later_dds_digests;  ///< of the runs after the first, in turn
   SimResult sim;
 };
 
 /// `service` must predict with the scenario's wind model (the service reads it from its own
-/// config, tma-sim from the scenario).
+/// config, tma-sim from the scenario). `plant_runs`: tma-plant runs the scenario that many
+/// times in turn against the one service.
 LockstepRun run_lockstep(int domain, const std::string& scenario, const std::string& solver,
                          std::chrono::seconds limit,
-                         const std::string& service = source_path("config/service/test/advisord.yaml")) {
+                         const std::string& service = source_path("config/service/test/advisord.yaml"),
+                         int plant_runs = 1) {
   LockstepRun r;
   auto advisord =
       start_advisord(domain, "lockstep_advisord", {"--lockstep", "--quiet", "--solver", solver}, service);
-  // A step that gets no answer ends the plant's run with an error well before `limit`.
-  auto plant = start_plant(domain, scenario, "lockstep_plant",
-                           {"--lockstep", "--quiet", "--solver", solver, "--step-timeout", "30"});
-  const std::optional<int> plant_rc = plant->wait_for_exit(limit);
-  r.plant_output = plant->output();
-  EXPECT_TRUE(plant_rc) << "tma-plant did not finish\n" << r.plant_output;
-  EXPECT_EQ(r.plant_output.find("did not all arrive"), std::string::npos)
-      << r.plant_output << "\n--- tma-advisord ---\n" << advisord->output();
+  for (int run = 0; run < plant_runs; ++run) {
+    // A step that gets no answer ends the plant's run with an error well before `limit`.
+    auto plant = start_plant(domain, scenario, "lockstep_plant_" + std::to_string(run),
+                             {"--lockstep", "--quiet", "--solver", solver, "--step-timeout", "30"});
+    const std::optional<int> plant_rc = plant->wait_for_exit(limit);
+    const std::string output = plant->output();
+    EXPECT_TRUE(plant_rc) << "tma-plant did not finish (run " << run + 1 << ")\n" << output;
+    EXPECT_EQ(output.find("did not all arrive"), std::string::npos)
+        << "run " << run + 1 << "\n" << output << "\n--- tma-advisord ---\n" << advisord->output();
+    if (run == 0) {
+      r.plant_output = output;
+      r.dds_digest = printed_digest(output);
+    } else {
+      r.later_dds_digests.push_back(printed_digest(output));
+    }
+  }
   advisord->signal(SIGTERM);
   const std::optional<int> adv_rc = advisord->wait_for_exit(10s);
   EXPECT_TRUE(adv_rc) << "tma-advisord did not stop on SIGTERM\n" << advisord->output();
   if (adv_rc) {
     EXPECT_EQ(*adv_rc, 0) << advisord->output();
   }
-  r.dds_digest = printed_digest(r.plant_output);
 
   sim::SimOptions o;
   o.scenario_path = scenario;
@@ -86,9 +96,14 @@ TEST(ClosedLoopDds, DISABLED_LockstepReproducesTmaSimOnTheWholeMixedScenario) {
   EXPECT_EQ(r.sim.separation_losses, 0);
 }
 
-TEST(ClosedLoopDds, LockstepReproducesTmaSimBitForBit) {
-  const LockstepRun r = run_lockstep(121, kScenario, kSolver, 120s);
+// Run three times in turn against one service: each run is a new one for the service (its
+// frames count from 0 again, its aircraft come back with the same ids and earlier times), and
+// each reproduces tma-sim.
+TEST(ClosedLoopDds, LockstepReproducesTmaSimBitForBitRunAfterRun) {
+  const LockstepRun r = run_lockstep(121, kScenario, kSolver, 120s,
+                                     source_path("config/service/test/advisord.yaml"), 3);
   EXPECT_EQ(r.dds_digest, r.sim_digest) << r.plant_output;
+  EXPECT_EQ(r.later_dds_digests, std::vector<std::string>(2, r.sim_digest));
   EXPECT_EQ(r.sim.landed, 2);
   EXPECT_EQ(r.sim.exited, 2);
   EXPECT_NE(r.plant_output.find("total: 2 landed, 2 exited, 0 failed"), std::string::npos) << r.plant_output;

@@ -94,6 +94,23 @@ TEST_F(PictureTest, SamplesFarBehindThePictureAreStale) {
   EXPECT_EQ(count(RejectReason::Stale), 1u);
 }
 
+// The next run of a lockstep source, or a replay started over, begins at an earlier time:
+// once every aircraft of the last run has gone, its samples are not stale.
+TEST_F(PictureTest, AnEmptiedPictureForgetsItsTimeSoASourceMayStartOver) {
+  ASSERT_FALSE(picture.offer(sample("A", 380.0), now));
+  ASSERT_FALSE(picture.offer(sample("B", 380.0), now));
+  picture.remove("A");
+  EXPECT_EQ(picture.offer(sample("C", 0.0), now), RejectReason::Stale);  // B still holds 380 s
+  picture.remove("B");
+  EXPECT_FALSE(picture.offer(sample("A", 0.0), now));
+  EXPECT_EQ(picture.take_frame({"A"}, 0.0).size(), 1u);
+  // Emptied by silence (take_active forgets silent aircraft) works the same way.
+  ASSERT_FALSE(picture.offer(sample("A", 400.0), now));
+  EXPECT_TRUE(picture.take_active(now + 30s, 1s).empty());
+  EXPECT_FALSE(picture.offer(sample("D", 10.0), now + 30s));
+  EXPECT_EQ(count(RejectReason::Stale), 1u);
+}
+
 TEST_F(PictureTest, AnUnknownTypeIsFlownOnAFlaggedSurrogateNeverRejected) {
   dds::StateMessage m = sample("U", 10.0);
   m.icao_type = "ZZZZ";

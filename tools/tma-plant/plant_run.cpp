@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <random>
 
 #include "adapters/geodesy/local_frame.hpp"
 #include "advisory_inbox.hpp"
@@ -43,6 +45,13 @@ dds::StateMessage state_message(const ScenarioAircraft& a, const AircraftState& 
   return m;
 }
 
+/// This run's identity in its frames: random, so that a service that outlives one run takes
+/// the next run's frame 0 for a new run rather than for a repeat of the last run's.
+std::uint64_t draw_run_id() {
+  std::random_device device;
+  return (static_cast<std::uint64_t>(device()) << 32) | device();
+}
+
 std::string step_line(int step, int active, int losses, int unadvised, const std::optional<dds::StatusMessage>& s) {
   std::string line = fmt::format("step {:4d}  active {:2d}  losses {}  unadvised {}", step, active, losses, unadvised);
   if (!s) return line + "  | no service status yet";
@@ -75,6 +84,7 @@ PlantRunResult run_plant(const PlantSetup& setup, const PlantRunOptions& o, serv
   std::vector<bool> published(sc.aircraft.size(), false);
   const nanoseconds period = duration_cast<nanoseconds>(duration<double>(wall_interval_s));
   service::UpdateClock clock(period, steady_clock::now());
+  const std::uint64_t run_id = draw_run_id();
   int step = 0;
   for (; step < sc.max_steps; ++step) {
     if (stop.requested()) {
@@ -85,6 +95,7 @@ PlantRunResult run_plant(const PlantSetup& setup, const PlantRunOptions& o, serv
     const double time_s = step * dt_s;
     dds::FrameMessage f;
     f.source = "tma-plant";
+    f.run = run_id;
     f.frame = static_cast<std::uint32_t>(step);
     f.time_s = time_s;
     for (std::size_t i : plant.flying()) {

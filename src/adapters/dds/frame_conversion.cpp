@@ -15,6 +15,7 @@ std::string check_bounds(const FrameMessage& m) {
 tma_idl::SurveillanceFrame to_idl(const FrameMessage& m) {
   tma_idl::SurveillanceFrame f;
   f.source(m.source);
+  f.run(m.run);
   f.frame(m.frame);
   f.time_s(m.time_s);
   for (const std::string& id : m.ids) f.ids().emplace_back(id);
@@ -24,6 +25,7 @@ tma_idl::SurveillanceFrame to_idl(const FrameMessage& m) {
 FrameMessage from_idl(const tma_idl::SurveillanceFrame& f) {
   FrameMessage m;
   m.source = f.source().to_string();
+  m.run = f.run();
   m.frame = f.frame();
   m.time_s = f.time_s();
   for (const auto& id : f.ids()) m.ids.push_back(id.to_string());

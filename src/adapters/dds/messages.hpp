@@ -54,6 +54,7 @@ struct StateMessage {
 /// End of a frame of states (idl/surveillance_frame.idl).
 struct FrameMessage {
   std::string source;
+  std::uint64_t run = 0;  ///< the source's run (drawn at its start); frames count from 0 in each
   std::uint32_t frame = 0;
   double time_s = 0;
   std::vector<std::string> ids;  ///< in the source's order
