@@ -69,6 +69,12 @@
           <announcement_period><nanosec>250000000</nanosec></announcement_period>
         </liveliness>
       </qos>
+      <!-- Heartbeats every 0.1 s instead of 3 s while samples are unacknowledged: a lost
+           sample is repaired that much sooner, and a source that flushes before it exits
+           (wait_for_acknowledgments after its last disposals) is not held for seconds. -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="tma_states_reader">
       <topic>
@@ -110,6 +116,12 @@
           <announcement_period><nanosec>250000000</nanosec></announcement_period>
         </liveliness>
       </qos>
+      <!-- Heartbeats every 0.1 s instead of 3 s while samples are unacknowledged: a lost
+           sample is repaired that much sooner, and a source that flushes before it exits
+           (wait_for_acknowledgments after its last disposals) is not held for seconds. -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="tma_frames_reader">
       <topic>
@@ -145,6 +157,12 @@
           <announcement_period><nanosec>250000000</nanosec></announcement_period>
         </liveliness>
       </qos>
+      <!-- Heartbeats every 0.1 s instead of 3 s while samples are unacknowledged: a lost
+           sample is repaired that much sooner, and a source that flushes before it exits
+           (wait_for_acknowledgments after its last disposals) is not held for seconds. -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="tma_advisories_reader">
       <topic>
@@ -179,6 +197,12 @@
           <announcement_period><nanosec>250000000</nanosec></announcement_period>
         </liveliness>
       </qos>
+      <!-- Heartbeats every 0.1 s instead of 3 s while samples are unacknowledged: a lost
+           sample is repaired that much sooner, and a source that flushes before it exits
+           (wait_for_acknowledgments after its last disposals) is not held for seconds. -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="tma_status_reader">
       <topic>
