@@ -10,7 +10,8 @@
 
 namespace tma {
 
-struct ControlTrig {
+/// 16-byte aligned: one 16-byte access on the GPU.
+struct alignas(16) ControlTrig {
   real cos_climb;
   real sin_climb;
   real cos_bank;

@@ -63,7 +63,9 @@ TMA_HD inline bool checks_separation(bool landed_before, const RolloutAircraft& 
 /// configuration it was computed in, and the unary checks of the step (the control and the
 /// state after it), which read only the height, airspeed and mass: the wind does not
 /// change them.
-struct AirTrackStep {
+/// 16-byte aligned (48 bytes): the GPU then writes and reads a step in three 16-byte
+/// accesses instead of ten 4-byte ones.
+struct alignas(16) AirTrackStep {
   AirStep air;
   AeroConfig config;
   unsigned envelope_violations;
