@@ -11,7 +11,7 @@
 ///
 /// The random numbers come from the caller's RngStream (counter-based, so runs replay and
 /// the CPU and the GPU draw the same field). A step is wind_step: its normals in draw order,
-/// then each row by wind_row_value; the GPU spreads both over a particle's warps (normals by
+/// then each node's rows by wind_node_rows; the GPU spreads both over a particle's warps (normals by
 /// RngStream::normal_pair_at), the CPU does them in turn.
 #include "aircraft_state.hpp"
 #include "hd.hpp"
@@ -34,13 +34,6 @@ TMA_HD inline int wind_normals_per_step(const WindModel& m) {
 /// v_mps[r - nodes].
 TMA_HD inline int wind_rows(const WindModel& m) { return wind_normals_per_step(m); }
 
-/// Node of row r among `nodes` nodes (u rows first, then v rows): r < 2 nodes; a compare,
-/// not an integer division. The GPU's row loop calls it with its own node count.
-TMA_HD inline int wind_row_node_among(int nodes, int r) { return r < nodes ? r : r - nodes; }
-
-/// Node of row r of the model's realisation.
-TMA_HD inline int wind_row_node(const WindModel& m, int r) { return wind_row_node_among(wind_rows(m) / 2, r); }
-
 /// Entries of row `node` of a factor's lower triangle with its rows padded with zeros to a
 /// multiple of four (the GPU's copy in shared memory): node + 1 rounded up.
 TMA_HD inline int wind_padded_row_length(int node) { return (node + 4) / 4 * 4; }
@@ -49,41 +42,51 @@ TMA_HD inline int wind_padded_row_length(int node) { return (node + 4) / 4 * 4; 
 /// a 16-byte boundary (row `node` at node * stride; entries past its padded length unused).
 TMA_HD inline int wind_padded_row_stride(int n) { return (n + 3) / 4 * 4; }
 
-/// New value of row r from its current value and this step's normals (wind_normals_per_step
-/// of them, in draw order), with `factor_row` the row of the factor this step uses: row
-/// node = wind_row_node(r) of Q-hat on the first step, of Q after, of which `count` entries are
-/// read: node + 1, or more where the row and the normals past it are padded (the entries
-/// past node must then be zero and the normals past them finite). Correlated: one row of
-/// W(0) = Q-hat v(0) on the first step and of W(k+1) = a W(k) + Q v(k+1) after, Q lower
-/// triangular, u and v independent; IidGaussian: a fresh independent draw (factor_row
-/// unused). The products are summed in turn, four to a loop pass: padding only adds zeros.
-/// Each row reads only its own current value, so the rows of a step can be updated in any
-/// order or in parallel.
-TMA_HD inline real wind_row_value_from(const WindModel& m, bool first_step, int r, int node, const real* normals,
-                                       real current, const real* factor_row, int count) {
-  if (m.kind == WindKind::IidGaussian) return m.iid_sigma_mps * normals[r];
-  const real* v = normals + (r - node);  // v_X or v_Y: the component's first normal
-  real acc = first_step ? 0.0f : m.a * current;
+/// New values of the two rows of node `node` (its u, row node, and its v, row nodes + node,
+/// of `nodes` nodes), updated in place from their current values and this step's normals
+/// (wind_normals_per_step of them, in draw order), with `factor_row` the row of the factor
+/// this step uses: row `node` of Q-hat on the first step, of Q after, of which `count`
+/// entries are read: node + 1, or more where the row and the normals past it are padded (the
+/// entries past node must then be zero and the normals past them finite). Correlated: row
+/// `node` of W_X(0) = Q-hat v_X(0) and W_Y(0) = Q-hat v_Y(0) on the first step and of
+/// W(k+1) = a W(k) + Q v(k+1) after, Q lower triangular, u and v independent; IidGaussian: a
+/// fresh independent draw (factor_row unused). u and v share each pass over the factor's
+/// row, four entries to a pass (padding only adds zeros); each sum runs in turn. A node reads
+/// only its own current values, so the nodes of a step can be updated in any order or in
+/// parallel.
+TMA_HD inline void wind_node_rows_from(const WindModel& m, bool first_step, int node, int nodes,
+                                       const real* normals, const real* factor_row, int count, real& u, real& v) {
+  if (m.kind == WindKind::IidGaussian) {
+    u = m.iid_sigma_mps * normals[node];
+    v = m.iid_sigma_mps * normals[nodes + node];
+    return;
+  }
+  const real* vx = normals;          // v_X(k)
+  const real* vy = normals + nodes;  // v_Y(k)
+  real acc_u = first_step ? 0.0f : m.a * u;
+  real acc_v = first_step ? 0.0f : m.a * v;
   int j = 0;
   TMA_ROLLED_LOOP
   for (; j + 4 <= count; j += 4) {
-    acc += factor_row[j] * v[j];
-    acc += factor_row[j + 1] * v[j + 1];
-    acc += factor_row[j + 2] * v[j + 2];
-    acc += factor_row[j + 3] * v[j + 3];
+    for (int e = 0; e < 4; ++e) {
+      acc_u += factor_row[j + e] * vx[j + e];
+      acc_v += factor_row[j + e] * vy[j + e];
+    }
   }
-  for (; j < count; ++j) acc += factor_row[j] * v[j];
-  return acc;
+  for (; j < count; ++j) {
+    acc_u += factor_row[j] * vx[j];
+    acc_v += factor_row[j] * vy[j];
+  }
+  u = acc_u;
+  v = acc_v;
 }
 
-/// wind_row_value_from with the factor's row in the model's row-major n x n arrays.
-TMA_HD inline real wind_row_value(const WindModel& m, bool first_step, int r, const real* normals,
-                                  real current) {
-  const int n = wind_grid_size(m.grid);
+/// wind_node_rows_from with the factor's row in the model's row-major n x n arrays.
+TMA_HD inline void wind_node_rows(const WindModel& m, bool first_step, int node, const real* normals, WindState& s) {
+  const int n = wind_rows(m) / 2;
   const real* factor = first_step ? m.q0 : m.q;
-  const int node = wind_row_node(m, r);
   const real* row = m.kind == WindKind::Correlated ? factor + node * n : nullptr;
-  return wind_row_value_from(m, first_step, r, node, normals, current, row, node + 1);
+  wind_node_rows_from(m, first_step, node, n, normals, row, node + 1, s.u_mps[node], s.v_mps[node]);
 }
 
 /// Philox blocks' worth of a step's normals ("quads", two pairs each): step k's normals are
@@ -109,16 +112,12 @@ TMA_HD inline void wind_draw_quad(const WindModel& m, const RngStream& rng, int 
 }
 
 /// One step of the realisation: draws the step's normals from the caller's stream in order,
-/// then updates every row.
+/// then updates every node's rows.
 TMA_HD inline void wind_step(const WindModel& m, bool first_step, RngStream& rng, WindState& s) {
   real normals[2 * kMaxWindPoints];
   const int count = wind_normals_per_step(m);
   for (int j = 0; j < count; ++j) normals[j] = rng.normal();
-  const int nodes = count / 2;
-  for (int r = 0; r < count; ++r) {
-    real& value = r < nodes ? s.u_mps[r] : s.v_mps[r - nodes];
-    value = wind_row_value(m, first_step, r, normals, value);
-  }
+  for (int node = 0; node < count / 2; ++node) wind_node_rows(m, first_step, node, normals, s);
 }
 
 /// Draws the error of the first step. Correlated: W_X(0) = Q-hat v_X(0), W_Y(0) = Q-hat

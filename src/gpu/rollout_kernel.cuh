@@ -11,7 +11,7 @@
 /// The warps of a particle share, in shared memory:
 /// - each sample's wind realisation: the warps draw its normals by counter, a Philox block
 ///   of two pairs at a time (wind_draw_quad: the numbers the CPU draws in turn), and update
-///   its rows (wind_row_value_from) from the block's copy of the factors, then every
+///   its nodes' rows (wind_node_rows_from) from the block's copy of the factors, then every
 ///   aircraft interpolates it;
 /// - the aircraft positions after each step, for the separation checks (report eq.
 ///   avoidance): aircraft i checks i + 1 .. i + n / 2 (mod n), so every pair is checked by
@@ -275,11 +275,14 @@ __global__ void __maxnreg__(TMA_ROLLOUT_REGISTERS)
         // particle's warps), the next step's normals, the previous step's separation.
         if (active) {
           const real* factor = k == 0 ? factor_first : factor_next;
-          for (int r = slot; r < rows; r += warps) {
-            const int node = wind_row_node_among(rows / 2, r);
+          // The longest rows (the last nodes') go to the first warps, which draw no quads.
+          for (int node = rows / 2 - 1 - slot; node >= 0; node -= warps) {
             const real* row = correlated ? factor + node * row_stride : nullptr;
-            nodes[r] = wind_row_value_from(pv.wind, k == 0, r, node, k % 2 == 0 ? normals_even : normals_odd,
-                                           k == 0 ? 0.0f : nodes[r], row, wind_padded_row_length(node));
+            real u = k == 0 ? 0.0f : nodes[node], v = k == 0 ? 0.0f : nodes[rows / 2 + node];
+            wind_node_rows_from(pv.wind, k == 0, node, rows / 2, k % 2 == 0 ? normals_even : normals_odd, row,
+                                wind_padded_row_length(node), u, v);
+            nodes[node] = u;
+            nodes[rows / 2 + node] = v;
           }
         }
         draw_normals(k + 1);

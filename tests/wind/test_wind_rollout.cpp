@@ -100,10 +100,10 @@ TEST(WindRollout, ACopiedProblemOwnsItsWind) {
 
 // The GPU's rollout kernel spreads one realisation over a particle's warps: each draws some
 // quads of a step's normals (wind_draw_quad: a Philox block for two pairs where it can, pair
-// by pair where the step starts on an odd pair) and updates some rows from a lower triangle
-// of each factor whose rows are padded with zeros to a multiple of four entries, reading as
+// by pair where the step starts on an odd pair) and updates some nodes' rows from a lower
+// triangle of each factor whose rows are padded with zeros to a multiple of four entries, reading as
 // many normals (past the last one, the kernel's padding: any finite value). Drawn that way
-// here (quads and rows visited backwards, as no single warp would), every step's node values
+// here (quads and nodes visited backwards, as no single warp would), every step's node values
 // equal wind_begin / wind_advance's exactly: for the correlated grid of 18 nodes, one of 9
 // (odd: every other step starts on an odd pair) and the i.i.d. field.
 TEST(WindRollout, RealisationDrawnByQuadAndRowIsTheSequentialOneBitForBit) {
@@ -140,11 +140,11 @@ TEST(WindRollout, RealisationDrawnByQuadAndRowIsTheSequentialOneBitForBit) {
       if (k == 0) wind_begin(m, sequential, expect);
       else wind_advance(m, sequential, expect);
       for (int q = wind_quads_per_step(m) - 1; q >= 0; --q) wind_draw_quad(m, by_counter, k, q, normals.data());
-      for (int r = rows - 1; r >= 0; --r) {
+      for (int node = n - 1; node >= 0; --node) {
         const std::vector<real>& factor = k == 0 ? q0_packed : q_packed;
-        const int node = wind_row_node(m, r);
         const real* row = factor.empty() ? nullptr : factor.data() + node * stride;
-        nodes[r] = wind_row_value_from(m, k == 0, r, node, normals.data(), nodes[r], row, wind_padded_row_length(node));
+        wind_node_rows_from(m, k == 0, node, n, normals.data(), row, wind_padded_row_length(node), nodes[node],
+                            nodes[n + node]);
       }
       for (int r = 0; r < n; ++r) {
         ASSERT_EQ(nodes[r], expect.u_mps[r]) << "step " << k << " node " << r;
