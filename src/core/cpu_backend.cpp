@@ -11,8 +11,6 @@ namespace tma {
 
 namespace {
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
-/// Floor of J_T before the log: a feasible plan never scores exactly zero weight.
-constexpr double kMinScore = 1e-30;
 }  // namespace
 
 CpuBackend::CpuBackend(int threads) : pool_(threads) {}
@@ -88,8 +86,7 @@ BackendStatus CpuBackend::evaluate(int iteration, int samples) {
         rollout_sample(view_, c, &rng, out, RolloutRecord{}, trig.data(), tracks.data());
         for (int i = 0; i < n_; ++i) {
           held[i] += out[i].feasible_steps;
-          if (out[i].violations != 0) lw[i] = kNegInf;
-          else if (lw[i] != kNegInf) lw[i] += std::log(std::max<double>(out[i].total, kMinScore));
+          if (lw[i] != kNegInf) lw[i] += sample_log_weight(out[i]);
         }
       }
     }

@@ -53,6 +53,17 @@ TMA_HD inline bool has_left_envelope(const RolloutAircraft& out) { return (out.v
 /// The outcome before the first step: nothing failed, every step held.
 TMA_HD inline RolloutAircraft fresh_rollout_aircraft(int horizon) { return RolloutAircraft{0.0f, 0u, 0, horizon}; }
 
+/// Floor of J_T before the log: a feasible plan never scores exactly zero weight.
+constexpr double kMinRolloutScore = 1e-30;
+
+/// What one sample adds to an aircraft's log-weight (report Algorithm 1 "weighting", in log
+/// space: the weight is the product of the samples' J_T): log J_T, or -infinity where a
+/// constraint failed (the weight is then zero for good).
+TMA_HD inline double sample_log_weight(const RolloutAircraft& out) {
+  if (out.violations != 0) return -INFINITY;
+  return std::log(std::fmax(static_cast<double>(out.total), kMinRolloutScore));
+}
+
 /// Whether an aircraft takes part in this step's separation checks: still flying (not
 /// landed at an earlier step) and inside its envelope.
 TMA_HD inline bool checks_separation(bool landed_before, const RolloutAircraft& out) {

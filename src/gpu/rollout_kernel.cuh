@@ -30,8 +30,6 @@ namespace tma::gpu {
 
 constexpr int kWarpLanes = 32;
 constexpr unsigned kFullWarp = 0xffffffffu;
-/// Floor of J_T before the log, as on the CPU.
-constexpr double kMinRolloutScore = 1e-30;
 
 /// Largest block: any particle's warps fit in one (TMA_ROLLOUT_REGISTERS allows it).
 constexpr int kMaxRolloutThreads = 1024;
@@ -311,10 +309,9 @@ __global__ void __maxnreg__(TMA_ROLLOUT_REGISTERS)
       note_separation(h - 1);
       for (int a = 0; a < A; ++a) {
         if (!mine[a]) continue;
-        const real total = rollout_aircraft_costs(pv, slot + a * warps, sums[a]).total;
+        out[a].total = rollout_aircraft_costs(pv, slot + a * warps, sums[a]).total;
         held[a] += out[a].feasible_steps;
-        if (out[a].violations != 0) lw[a] = -INFINITY;
-        else lw[a] += log(fmax(static_cast<double>(total), kMinRolloutScore));
+        lw[a] += sample_log_weight(out[a]);
       }
     }
     // Sum over the lanes (the samples) into lane 0.
