@@ -20,9 +20,6 @@ namespace {
 
 using namespace std::chrono;
 
-/// How long a finished run waits for the service to acknowledge its last disposals.
-constexpr milliseconds kFlushWait{2000};
-
 /// A flying aircraft's state as a source publishes it.
 dds::StateMessage state_message(const ScenarioAircraft& a, const AircraftState& s, double time_s, real climb_rad,
                                 const geodesy::LocalFrame& frame) {
@@ -164,8 +161,9 @@ PlantRunResult run_plant(const PlantSetup& setup, const PlantRunOptions& o, serv
   // The disposals must reach the service before this source leaves (a writer deleted with
   // samples unacknowledged drops them); else the service keeps the last aircraft, and the
   // states of a next run, earlier in time, are stale against them.
-  if (!link.states().wait_for_acknowledgments(kFlushWait)) {
-    spdlog::warn("the service did not acknowledge the last disposals within {} s", duration<double>(kFlushWait).count());
+  if (!link.states().flush_last_samples()) {
+    spdlog::warn("the service did not acknowledge the last disposals within {} s",
+                 duration<double>(dds::Writer<dds::StateMessage>::kLastSamplesWait).count());
   }
   run.result = plant.finish(step);
   const ServiceStats st = inbox.stats();

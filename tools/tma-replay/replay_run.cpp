@@ -14,9 +14,6 @@ using namespace std::chrono;
 
 namespace {
 
-/// The last acknowledgements after the final disposals: long enough for loopback, short
-/// enough that a subscriber that vanished does not hold the exit up.
-constexpr milliseconds kFlushWait{2000};
 /// Acknowledgement waits between frames are cut into slices this long, so a stop request is
 /// seen promptly even when a subscriber is slow.
 constexpr milliseconds kAckSlice{50};
@@ -76,7 +73,7 @@ replay::PublishCounts run_replay(const replay::ReplayPlan& plan, const std::vect
   progress.finish();
   const std::set<std::size_t> remaining = live;
   for (const std::size_t f : remaining) dispose(f);
-  feed.states().wait_for_acknowledgments(kFlushWait);
+  feed.states().flush_last_samples();
   c.flights_started = started.size();
   c.wall_s = duration<double>(steady_clock::now() - t0).count();
   return c;

@@ -53,6 +53,13 @@ class Writer {
   /// (a source that must not lose a sample to KEEP_LAST replacement, or that exits after its
   /// last write); false on timeout.
   bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) const;
+  /// How long flush_last_samples waits: long enough for loopback, short enough that a
+  /// subscriber that vanished does not hold a source's exit up.
+  static constexpr std::chrono::milliseconds kLastSamplesWait{2000};
+  /// What a source calls after its last writes (the disposals before it exits: a writer
+  /// deleted with samples unacknowledged drops them): wait_for_acknowledgments for at most
+  /// kLastSamplesWait; false on timeout.
+  bool flush_last_samples() const { return wait_for_acknowledgments(kLastSamplesWait); }
 
  private:
   struct Impl;
