@@ -11,8 +11,8 @@
 ///
 /// The random numbers come from the caller's RngStream (counter-based, so runs replay and
 /// the CPU and the GPU draw the same field). A step is wind_step: its normals in draw order,
-/// then each node's rows by wind_node_rows; the GPU spreads both over a particle's warps (normals by
-/// RngStream::normal_pair_at), the CPU does them in turn.
+/// then each node's rows by wind_node_rows; the GPU spreads both over a particle's warps
+/// (normals by RngStream::normal_pair_at), the CPU does them in turn.
 #include "aircraft_state.hpp"
 #include "hd.hpp"
 #include "philox.hpp"

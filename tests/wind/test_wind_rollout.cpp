@@ -101,8 +101,8 @@ TEST(WindRollout, ACopiedProblemOwnsItsWind) {
 // The GPU's rollout kernel spreads one realisation over a particle's warps: each draws some
 // quads of a step's normals (wind_draw_quad: a Philox block for two pairs where it can, pair
 // by pair where the step starts on an odd pair) and updates some nodes' rows from a lower
-// triangle of each factor whose rows are padded with zeros to a multiple of four entries, reading as
-// many normals (past the last one, the kernel's padding: any finite value). Drawn that way
+// triangle of each factor whose rows are padded with zeros to a multiple of four entries,
+// reading as many normals (past the last one, the kernel's padding: any finite value). Drawn that way
 // here (quads and nodes visited backwards, as no single warp would), every step's node values
 // equal wind_begin / wind_advance's exactly: for the correlated grid of 18 nodes, one of 9
 // (odd: every other step starts on an odd pair) and the i.i.d. field.
