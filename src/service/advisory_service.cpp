@@ -38,8 +38,10 @@ AdvisoryService::AdvisoryService(ServiceConfig config, ServiceOptions options, S
   worker_ = std::make_unique<SolveWorker>(std::move(controller));
   builder_ = std::make_unique<AdvisoryBuilder>(model, types_.table(), arrival_rwy, config_.wind);
 
+  PictureSettings picture = config_.picture;
+  picture.hold_for_restart = config_.clock.mode == ClockMode::Lockstep;  // for restart_run
   picture_ = std::make_unique<TrafficPicture>(
-      config_.picture, [this](const std::string& t) { return types_.resolve(t); },
+      picture, [this](const std::string& t) { return types_.resolve(t); },
       [](const std::string& id, RejectReason r, const std::string& detail) {
         spdlog::warn("aircraft {}: sample rejected ({}): {} [logged once per aircraft and reason]", id,
                      reject_reason_name(r), detail);
@@ -141,6 +143,13 @@ void AdvisoryService::run_lockstep() {
       spdlog::info("frame {}: a new run of the source (the last ended at frame {}): its plans are forgotten",
                    f->frame, *last);
       plans_.clear();
+      // A source killed before it disposed of its aircraft (SIGKILL) left them in the
+      // picture, ahead in time; the new run's samples were rejected against them, and held.
+      const RunRestart r = picture_->restart_run(f->ids, f->time_s);
+      if (r.dropped > 0 || r.admitted > 0) {
+        spdlog::info("frame {}: {} aircraft of the last run left the picture; {} held samples of this run admitted",
+                     f->frame, r.dropped, r.admitted);
+      }
     }
     const SteadyTime give_up = steady_clock::now() + duration_cast<nanoseconds>(duration<double>(config_.clock.frame_wait_s));
     bool complete = false;

@@ -39,14 +39,23 @@ void TrafficPicture::reject(const std::string& id, const Rejection& r) {
 
 std::optional<RejectReason> TrafficPicture::offer(const dds::StateMessage& m, SteadyTime received_at) {
   std::lock_guard<std::mutex> lock(mutex_);
+  const std::optional<RejectReason> r = offer_locked(m, received_at);
+  if (!r) accepted_.notify_all();
+  return r;
+}
+
+std::optional<RejectReason> TrafficPicture::offer_locked(const dds::StateMessage& m, SteadyTime received_at) {
   const auto it = tracks_.find(m.id);
   const Track* known = it == tracks_.end() ? nullptr : &it->second;
   std::optional<Rejection> r = check_sample_values(m, settings_.limits);
   if (!r) r = check_history(m, known);
   if (r) {
     reject(m.id, *r);
+    const bool history = r->reason == RejectReason::TimeBackwards || r->reason == RejectReason::Stale;
+    if (settings_.hold_for_restart && history) held_[m.id] = Held{m, received_at};
     return r->reason;
   }
+  held_.erase(m.id);  // a newer sample of the aircraft was accepted
   Track& t = tracks_[m.id];
   if (known == nullptr) {
     t.id = m.id;
@@ -66,8 +75,30 @@ std::optional<RejectReason> TrafficPicture::offer(const dds::StateMessage& m, St
   t.intent = m.intent;
   t.received_at = received_at;
   newest_time_s_ = std::max(newest_time_s_.value_or(m.time_s), m.time_s);
-  accepted_.notify_all();
   return std::nullopt;
+}
+
+RunRestart TrafficPicture::restart_run(const std::vector<std::string>& ids, double time_s) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::set<std::string> listed(ids.begin(), ids.end());
+  RunRestart r;
+  newest_time_s_.reset();
+  for (auto it = tracks_.begin(); it != tracks_.end();) {
+    if (listed.count(it->first) == 0 || it->second.time_s > time_s) {
+      it = tracks_.erase(it);
+      ++r.dropped;
+      continue;
+    }
+    newest_time_s_ = std::max(newest_time_s_.value_or(it->second.time_s), it->second.time_s);
+    ++it;
+  }
+  std::map<std::string, Held> held;
+  held.swap(held_);
+  for (const auto& [id, h] : held) {
+    if (listed.count(id) != 0 && !offer_locked(h.message, h.received_at)) ++r.admitted;
+  }
+  if (r.admitted > 0) accepted_.notify_all();
+  return r;
 }
 
 void TrafficPicture::remove(const std::string& id) {

@@ -32,6 +32,15 @@ struct PictureSettings {
   /// the active set.
   double stale_after_s = 20.0;
   SampleLimits limits;
+  /// Lockstep: a sample rejected as going back in time or stale is also held (the newest
+  /// per aircraft), so that restart_run can admit it when it turns out to be a new run's.
+  bool hold_for_restart = false;
+};
+
+/// What restart_run did.
+struct RunRestart {
+  std::size_t dropped = 0;   ///< tracks of the previous run that left the picture
+  std::size_t admitted = 0;  ///< held samples accepted
 };
 
 /// What the picture keeps of one aircraft.
@@ -77,6 +86,12 @@ class TrafficPicture {
   /// missing or at another time are left out). Clears their rejected-since flags.
   std::vector<Track> take_frame(const std::vector<std::string>& ids, double time_s);
 
+  /// Lockstep, at the first frame of a new run of the source (`ids` at `time_s`): the
+  /// previous run's tracks leave the picture (those not listed and those ahead of `time_s`:
+  /// a source killed before it disposed of its aircraft leaves them behind), then the held
+  /// samples of the listed aircraft (PictureSettings::hold_for_restart: rejected against
+  /// those tracks as going back in time or stale) are offered again.
+  RunRestart restart_run(const std::vector<std::string>& ids, double time_s);
   /// Waits until every id has a sample at `time_s`, or `until`; returns whether all did.
   bool wait_for_frame(const std::vector<std::string>& ids, double time_s, SteadyTime until);
   /// Waits until any sample has been accepted, or `until`.
@@ -87,6 +102,8 @@ class TrafficPicture {
   std::size_t size() const;
 
  private:
+  /// offer under the lock (the caller wakes the waiters).
+  std::optional<RejectReason> offer_locked(const dds::StateMessage& m, SteadyTime received_at);
   std::optional<Rejection> check_history(const dds::StateMessage& m, const Track* t) const;
   void reject(const std::string& id, const Rejection& r);
   bool frame_complete(const std::vector<std::string>& ids, double time_s) const;
@@ -104,6 +121,11 @@ class TrafficPicture {
   std::map<std::string, TypeInfo> types_;         ///< resolution per ICAO type
   std::uint64_t next_order_ = 0;
   std::optional<double> newest_time_s_;  ///< none while the picture is empty
+  struct Held {
+    dds::StateMessage message;
+    SteadyTime received_at;
+  };
+  std::map<std::string, Held> held_;  ///< hold_for_restart: the last such rejection per aircraft
 
   void forget_time_if_empty();
 };

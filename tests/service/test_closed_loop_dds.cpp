@@ -1,8 +1,8 @@
 // The full loop across processes (tma-advisord + tma-plant over Fast DDS on loopback, own
-// domain ids 121, 122, 126, 127): in lockstep it reproduces tma-sim bit for bit, and goes on
-// after the service is killed and restarted; in real time, on an accelerated clock, every
-// active aircraft gets an advisory every interval and the traffic lands and leaves with no
-// separation loss.
+// domain ids 121, 122, 126, 127, 128): in lockstep it reproduces tma-sim bit for bit, goes on
+// after the service is killed and restarted, and answers the next run of a source that was
+// killed; in real time, on an accelerated clock, every active aircraft gets an advisory
+// every interval and the traffic lands and leaves with no separation loss.
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -25,6 +25,20 @@ const std::string kSolver = source_path("config/service/test/solver.yaml");
 std::string printed_digest(const std::string& output) {
   std::smatch m;
   return std::regex_search(output, m, std::regex("trajectory digest ([0-9a-f]{16})")) ? m[1].str() : std::string();
+}
+
+/// tma-sim's run of `scenario` with `solver` in this process, and its trajectory digest.
+SimResult simulate_in_process(const std::string& scenario, const std::string& solver, std::string* digest) {
+  sim::SimOptions o;
+  o.scenario_path = scenario;
+  o.solver_path = solver;
+  o.threads = 2;
+  o.write_files = false;
+  SimResult result = sim::simulate(o, nullptr);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(trajectory_digest(result.trajectory)));
+  *digest = hex;
+  return result;
 }
 
 /// Runs tma-advisord and tma-plant in lockstep on `scenario` with `solver` for both, and the
@@ -70,15 +84,7 @@ LockstepRun run_lockstep(int domain, const std::string& scenario, const std::str
     EXPECT_EQ(*adv_rc, 0) << advisord->output();
   }
 
-  sim::SimOptions o;
-  o.scenario_path = scenario;
-  o.solver_path = solver;
-  o.threads = 2;
-  o.write_files = false;
-  r.sim = sim::simulate(o, nullptr);
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(trajectory_digest(r.sim.trajectory)));
-  r.sim_digest = hex;
+  r.sim = simulate_in_process(scenario, solver, &r.sim_digest);
   return r;
 }
 
@@ -140,6 +146,38 @@ TEST(ClosedLoopDds, LockstepRunGoesOnAfterTheServiceIsKilledAndRestarted) {
   const std::string service_out = again->output();
   ASSERT_TRUE(std::regex_search(service_out, m, std::regex("update +([0-9]+) +active"))) << service_out;
   EXPECT_GE(std::stoi(m[1].str()), 5) << service_out;
+}
+
+// A lockstep source killed before it disposed of its aircraft (SIGKILL) leaves them in the
+// service's picture, ahead in time, and its next run's samples are rejected against them
+// (going back in time, or stale). The next run's first frame drops them and admits those
+// samples, so the run goes through, bit for bit with tma-sim, instead of stopping at step 0.
+TEST(ClosedLoopDds, LockstepRunAfterTheSourceWasKilledReproducesTmaSim) {
+  const int domain = 128;
+  auto advisord = start_advisord(domain, "lockstep_killed_source_advisord", {"--lockstep", "--solver", kSolver});
+  auto killed = start_plant(domain, kScenario, "lockstep_killed_source_plant_1",
+                            {"--lockstep", "--solver", kSolver, "--step-timeout", "30"});
+  const auto until = std::chrono::steady_clock::now() + 60s;
+  while (killed->output().find("step    5 ") == std::string::npos && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(1ms);
+  }
+  killed->signal(SIGKILL);
+  ASSERT_TRUE(killed->wait_for_exit(5s));
+  ASSERT_NE(killed->output().find("step    5 "), std::string::npos) << killed->output();
+  auto plant = start_plant(domain, kScenario, "lockstep_killed_source_plant_2",
+                           {"--lockstep", "--quiet", "--solver", kSolver, "--step-timeout", "30"});
+  const std::optional<int> plant_rc = plant->wait_for_exit(120s);
+  advisord->signal(SIGTERM);
+  EXPECT_TRUE(advisord->wait_for_exit(10s));
+  const std::string out = plant->output(), service_out = advisord->output();
+  ASSERT_TRUE(plant_rc) << "tma-plant did not finish\n" << out << "\n--- tma-advisord ---\n" << service_out;
+  EXPECT_EQ(*plant_rc, 0) << out << "\n--- tma-advisord ---\n" << service_out;
+  EXPECT_NE(service_out.find("aircraft of the last run left the picture"), std::string::npos) << service_out;
+  std::string sim_digest;
+  const SimResult sim = simulate_in_process(kScenario, kSolver, &sim_digest);
+  EXPECT_EQ(printed_digest(out), sim_digest) << out;
+  EXPECT_EQ(sim.landed, 2);
+  EXPECT_NE(out.find("total: 2 landed, 2 exited, 0 failed"), std::string::npos) << out;
 }
 
 TEST(ClosedLoopDds, RealTimeLoopAdvisesEveryActiveAircraftEveryInterval) {

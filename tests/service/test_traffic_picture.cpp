@@ -111,6 +111,52 @@ TEST_F(PictureTest, AnEmptiedPictureForgetsItsTimeSoASourceMayStartOver) {
   EXPECT_EQ(count(RejectReason::Stale), 1u);
 }
 
+// A lockstep source killed before it disposed of its aircraft (SIGKILL) leaves them behind,
+// ahead in time; when it starts again, its samples are rejected against them (going back in
+// time, or stale for a new id) and held. The new run's first frame drops the old tracks and
+// admits the held samples, so that frame is complete.
+TEST(PictureRestart, ANewRunDropsTheKilledRunsTracksAndAdmitsItsHeldSamples) {
+  AircraftTypes types{""};
+  PictureSettings settings;
+  settings.hold_for_restart = true;
+  TrafficPicture picture(settings, [&](const std::string& t) { return types.resolve(t); });
+  const SteadyTime now = SteadyClock::now();
+  ASSERT_FALSE(picture.offer(sample("A", 50.0), now));  // the killed run's last samples
+  ASSERT_FALSE(picture.offer(sample("B", 50.0), now));
+  // The new run, before its first frame: A goes back in time, C is new and stale against
+  // the picture's 50 s, and E is not in the frame.
+  EXPECT_EQ(picture.offer(sample("A", 0.0), now), RejectReason::TimeBackwards);
+  EXPECT_EQ(picture.offer(sample("C", 0.0), now), RejectReason::Stale);
+  EXPECT_EQ(picture.offer(sample("E", 0.0), now), RejectReason::Stale);
+  EXPECT_FALSE(picture.wait_for_frame({"A", "C"}, 0.0, now));
+  const RunRestart r = picture.restart_run({"A", "C"}, 0.0);
+  EXPECT_EQ(r.dropped, 2u);   // A and B at 50 s
+  EXPECT_EQ(r.admitted, 2u);  // A and C
+  EXPECT_TRUE(picture.wait_for_frame({"A", "C"}, 0.0, now));
+  const std::vector<Track> frame = picture.take_frame({"A", "C"}, 0.0);
+  ASSERT_EQ(frame.size(), 2u);
+  EXPECT_EQ(frame[0].id, "A");
+  EXPECT_EQ(frame[1].id, "C");
+  EXPECT_EQ(picture.size(), 2u);
+  // The run's own tracks stay, and held samples are admitted once.
+  const RunRestart again = picture.restart_run({"A", "C"}, 0.0);
+  EXPECT_EQ(again.dropped, 0u);
+  EXPECT_EQ(again.admitted, 0u);
+  // The run goes on: its next samples are accepted against the admitted ones.
+  EXPECT_FALSE(picture.offer(sample("A", 10.0), now));
+  EXPECT_FALSE(picture.offer(sample("C", 10.0), now));
+}
+
+// Without hold_for_restart (real time) nothing is held: a restart only drops tracks.
+TEST_F(PictureTest, OnlyALockstepPictureHoldsRejectedSamplesForARestart) {
+  ASSERT_FALSE(picture.offer(sample("A", 50.0), now));
+  EXPECT_EQ(picture.offer(sample("A", 0.0), now), RejectReason::TimeBackwards);
+  const RunRestart r = picture.restart_run({"A"}, 0.0);
+  EXPECT_EQ(r.dropped, 1u);
+  EXPECT_EQ(r.admitted, 0u);
+  EXPECT_EQ(picture.size(), 0u);
+}
+
 TEST_F(PictureTest, AnUnknownTypeIsFlownOnAFlaggedSurrogateNeverRejected) {
   dds::StateMessage m = sample("U", 10.0);
   m.icao_type = "ZZZZ";
