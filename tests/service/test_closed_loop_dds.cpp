@@ -27,6 +27,21 @@ std::string printed_digest(const std::string& output) {
   return std::regex_search(output, m, std::regex("trajectory digest ([0-9a-f]{16})")) ? m[1].str() : std::string();
 }
 
+/// Waits (at most 60 s) until a lockstep tma-plant has printed the line of step `step`, then
+/// kills `victim` (the plant itself or the service) with SIGKILL and waits for it to go;
+/// false if the step never came or the victim did not go.
+bool kill_at_step(ChildProcess& plant, ChildProcess& victim, int step) {
+  char line[16];
+  std::snprintf(line, sizeof line, "step %4d ", step);
+  const auto until = std::chrono::steady_clock::now() + 60s;
+  while (plant.output().find(line) == std::string::npos && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(1ms);
+  }
+  const bool reached = plant.output().find(line) != std::string::npos;
+  victim.signal(SIGKILL);
+  return victim.wait_for_exit(5s).has_value() && reached;
+}
+
 /// tma-sim's run of `scenario` with `solver` in this process, and its trajectory digest.
 SimResult simulate_in_process(const std::string& scenario, const std::string& solver, std::string* digest) {
   sim::SimOptions o;
@@ -125,12 +140,7 @@ TEST(ClosedLoopDds, LockstepRunGoesOnAfterTheServiceIsKilledAndRestarted) {
   auto first = start_advisord(domain, "lockstep_restart_advisord_1", service_args);
   auto plant = start_plant(domain, kScenario, "lockstep_restart_plant",
                            {"--lockstep", "--solver", kSolver, "--step-timeout", "30"});
-  const auto until = std::chrono::steady_clock::now() + 60s;
-  while (plant->output().find("step    5 ") == std::string::npos && std::chrono::steady_clock::now() < until) {
-    std::this_thread::sleep_for(1ms);
-  }
-  first->signal(SIGKILL);
-  ASSERT_TRUE(first->wait_for_exit(5s));
+  ASSERT_TRUE(kill_at_step(*plant, *first, 5)) << plant->output();
   ASSERT_FALSE(plant->wait_for_exit(0ms)) << "the run ended before the service was killed\n" << plant->output();
   auto again = start_advisord(domain, "lockstep_restart_advisord_2", service_args);
   const std::optional<int> plant_rc = plant->wait_for_exit(120s);
@@ -157,13 +167,7 @@ TEST(ClosedLoopDds, LockstepRunAfterTheSourceWasKilledReproducesTmaSim) {
   auto advisord = start_advisord(domain, "lockstep_killed_source_advisord", {"--lockstep", "--solver", kSolver});
   auto killed = start_plant(domain, kScenario, "lockstep_killed_source_plant_1",
                             {"--lockstep", "--solver", kSolver, "--step-timeout", "30"});
-  const auto until = std::chrono::steady_clock::now() + 60s;
-  while (killed->output().find("step    5 ") == std::string::npos && std::chrono::steady_clock::now() < until) {
-    std::this_thread::sleep_for(1ms);
-  }
-  killed->signal(SIGKILL);
-  ASSERT_TRUE(killed->wait_for_exit(5s));
-  ASSERT_NE(killed->output().find("step    5 "), std::string::npos) << killed->output();
+  ASSERT_TRUE(kill_at_step(*killed, *killed, 5)) << killed->output();
   auto plant = start_plant(domain, kScenario, "lockstep_killed_source_plant_2",
                            {"--lockstep", "--quiet", "--solver", kSolver, "--step-timeout", "30"});
   const std::optional<int> plant_rc = plant->wait_for_exit(120s);
