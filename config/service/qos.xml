@@ -116,9 +116,7 @@
           <announcement_period><nanosec>250000000</nanosec></announcement_period>
         </liveliness>
       </qos>
-      <!-- Heartbeats every 0.1 s instead of 3 s while samples are unacknowledged: a lost
-           sample is repaired that much sooner, and a source that flushes before it exits
-           (wait_for_acknowledgments after its last disposals) is not held for seconds. -->
+      <!-- Heartbeats every 0.1 s: as tma_states_writer. -->
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
       </times>
@@ -157,9 +155,7 @@
           <announcement_period><nanosec>250000000</nanosec></announcement_period>
         </liveliness>
       </qos>
-      <!-- Heartbeats every 0.1 s instead of 3 s while samples are unacknowledged: a lost
-           sample is repaired that much sooner, and a source that flushes before it exits
-           (wait_for_acknowledgments after its last disposals) is not held for seconds. -->
+      <!-- Heartbeats every 0.1 s: as tma_states_writer. -->
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
       </times>
@@ -197,9 +193,7 @@
           <announcement_period><nanosec>250000000</nanosec></announcement_period>
         </liveliness>
       </qos>
-      <!-- Heartbeats every 0.1 s instead of 3 s while samples are unacknowledged: a lost
-           sample is repaired that much sooner, and a source that flushes before it exits
-           (wait_for_acknowledgments after its last disposals) is not held for seconds. -->
+      <!-- Heartbeats every 0.1 s: as tma_states_writer. -->
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
       </times>

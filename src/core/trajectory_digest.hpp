@@ -4,7 +4,9 @@
 /// bits), so two runs can be shown bit-identical without shipping their logs: tma-plant
 /// prints it, and the lockstep test compares it with an in-process tma-sim run.
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "plant_result.hpp"
@@ -30,6 +32,13 @@ inline std::uint64_t trajectory_digest(const std::vector<TrajectoryRow>& rows) {
     mix(c, sizeof c);
   }
   return h;
+}
+
+/// The digest as tma-plant prints it: 16 lower-case hex digits.
+inline std::string trajectory_digest_hex(const std::vector<TrajectoryRow>& rows) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(trajectory_digest(rows)));
+  return hex;
 }
 
 } // namespace tma

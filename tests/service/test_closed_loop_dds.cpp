@@ -50,9 +50,7 @@ SimResult simulate_in_process(const std::string& scenario, const std::string& so
   o.threads = 2;
   o.write_files = false;
   SimResult result = sim::simulate(o, nullptr);
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(trajectory_digest(result.trajectory)));
-  *digest = hex;
+  *digest = trajectory_digest_hex(result.trajectory);
   return result;
 }
 

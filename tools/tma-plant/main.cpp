@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
       output::write_trajectory_csv((std::filesystem::path(out_dir) / "trajectory.csv").string(), run.result);
     }
     output::print_summary(std::cout, info, run.result);
-    std::cout << fmt::format("trajectory digest {:016x}", trajectory_digest(run.result.trajectory)) << std::endl;
+    std::cout << "trajectory digest " << trajectory_digest_hex(run.result.trajectory) << std::endl;
     if (run.stopped) return 4;
     if (run.timeouts > 0) return 3;
     return (run.result.failed == 0 && run.result.separation_losses == 0) ? 0 : 1;
