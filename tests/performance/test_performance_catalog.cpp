@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "adapters/performance/openap_loader.hpp"
 #include "core/performance.hpp"
@@ -89,20 +90,48 @@ TEST(PerformanceCatalog, SynonymsResolveFlagged) {
   EXPECT_NE(b.reason.find("B734"), std::string::npos) << b.reason;
 }
 
+// The type with data whose MTOW is nearest `mtow_kg`, ties to the first name: worked out
+// from whatever data set the catalog loaded, so the test holds for any OpenAP folder.
+std::string nearest_type_with_data(const PerformanceCatalog& c, double mtow_kg) {
+  std::string best;
+  double best_diff = 0;
+  for (const std::string& t : c.types_with_data()) {
+    const double diff = std::fabs(static_cast<double>(c.find(t)->mtow_kg) - mtow_kg);
+    if (best.empty() || diff < best_diff) {
+      best = t;
+      best_diff = diff;
+    }
+  }
+  return best;
+}
+
 TEST(PerformanceCatalog, NearestByMtow) {
   PerformanceCatalog c(openap_dir());
-  // A hint is used when the type has no file: 50 t -> E190 (50.3 t); 1.1 t -> the lightest.
+  ASSERT_GE(c.types_with_data().size(), 2u);
+  // A hint is used when the type has no file: 50 t -> the type nearest 50 t; 1.1 t -> the
+  // lightest type with data.
   const TypeResolution z = c.resolve("ZZZZ", 50000.0);
   EXPECT_TRUE(z.surrogate);
-  EXPECT_EQ(z.model_type, "E190");
+  EXPECT_EQ(z.model_type, nearest_type_with_data(c, 50000.0));
   EXPECT_NE(z.reason.find("MTOW"), std::string::npos) << z.reason;
-  EXPECT_EQ(c.resolve("C172", 1100.0).model_type, "CRJ9");
-  // A21N has an aircraft file (97 t) but no fuel model: nearest is the A321 (93.5 t); the
-  // file's MTOW wins over a hint.
+  std::string lightest;
+  for (const std::string& t : c.types_with_data()) {
+    if (lightest.empty() || c.find(t)->mtow_kg < c.find(lightest)->mtow_kg) lightest = t;
+  }
+  EXPECT_EQ(c.resolve("C172", 1100.0).model_type, lightest);
+  // The nearest type changes with the hint: a 400 t hint gets the heaviest type's
+  // neighbourhood, not the 50 t answer (unless the data set has one type only).
+  EXPECT_EQ(c.resolve("ZZZY", 400000.0).model_type, nearest_type_with_data(c, 400000.0));
+  // A21N has an aircraft file but no fuel model: its nearest type by the file's MTOW, which
+  // wins over a hint.
   const TypeResolution a = c.resolve("A21N", 40000.0);
   EXPECT_TRUE(a.surrogate);
-  EXPECT_EQ(a.model_type, "A321");
   EXPECT_NE(a.reason.find("fuel model"), std::string::npos) << a.reason;
+  const std::size_t from = a.reason.find("MTOW (");
+  ASSERT_NE(from, std::string::npos) << a.reason;
+  const double a21n_tonnes = std::stod(a.reason.substr(from + 6));
+  EXPECT_GT(a21n_tonnes, 60.0) << "the file's MTOW, not the 40 t hint: " << a.reason;
+  EXPECT_EQ(a.model_type, nearest_type_with_data(c, a21n_tonnes * 1000.0)) << a.reason;
   EXPECT_TRUE(row_of(c, a).surrogate);
   // Bad hints are ignored.
   EXPECT_EQ(c.resolve("ZZZZ", -5.0).model_type, "A320");
