@@ -4,6 +4,7 @@ add_library(tma_core STATIC
   closed_loop.cpp
   cpu_backend.cpp
   entry_states.cpp
+  flight_quality.cpp
   mpc_controller.cpp
   performance.cpp
   plant.cpp

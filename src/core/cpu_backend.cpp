@@ -47,15 +47,19 @@ BackendStatus CpuBackend::load(const SmcProblem& problem, const SmcSettings& set
                     static_cast<std::uint32_t>(l), 0);
       Control* c = &controls_[static_cast<std::size_t>(l) * stride()];
       for (int i = 0; i < n_; ++i) {
+        const EnvelopeLimits phase = phase_envelope(env, problem_.tasks[static_cast<std::size_t>(i)].role);
         for (int k = 0; k < h_; ++k) {
           const std::size_t idx = static_cast<std::size_t>(i * h_ + k);
-          const Control uniform = uniform_control(env, rng);  // drawn always: same stream use
+          const Control uniform = uniform_control(phase, rng);  // drawn always: same stream use
           if (l < warm_particles && warm_mask[static_cast<std::size_t>(i)] != 0) {
             c[idx] = l == 0 ? warm_controls[idx]
-                            : perturb_control(env, settings_.perturbation, warm_controls[idx], rng);
+                            : perturb_control(phase, settings_.perturbation, warm_controls[idx], rng);
           } else {
-            c[idx] = uniform;
+            c[idx] = settings_.hold_initial_controls && k > 0 ? c[idx - 1] : uniform;
           }
+        }
+        if (limits_control_changes(phase)) {
+          limit_plan_changes(phase, flown_control(problem_.tasks[static_cast<std::size_t>(i)]), c + i * h_, h_);
         }
       }
     }
@@ -160,7 +164,11 @@ BackendStatus CpuBackend::resample_and_perturb(int iteration) {
         const int a = ancestors[static_cast<std::size_t>(l * n_ + i)];
         const Control* src = &controls_[static_cast<std::size_t>(a) * stride() + static_cast<std::size_t>(i * h_)];
         Control* dst = &scratch_[static_cast<std::size_t>(l) * stride() + static_cast<std::size_t>(i * h_)];
-        for (int k = 0; k < h_; ++k) dst[k] = perturb_control(env, settings_.perturbation, src[k], rng);
+        const EnvelopeLimits phase = phase_envelope(env, problem_.tasks[static_cast<std::size_t>(i)].role);
+        for (int k = 0; k < h_; ++k) dst[k] = perturb_control(phase, settings_.perturbation, src[k], rng);
+        if (limits_control_changes(phase)) {
+          limit_plan_changes(phase, flown_control(problem_.tasks[static_cast<std::size_t>(i)]), dst, h_);
+        }
       }
     }
   });

@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include "angles.hpp"
+#include "costs/approach_profile.hpp"
 #include "flow_field.hpp"
+#include "smc_problem.hpp"
 
 namespace tma {
 
@@ -19,11 +21,18 @@ AircraftState arrival_entry_state(const Airport& airport, const ModelSettings& m
   AircraftState s;
   s.x_m = airport.tma_radius_m * std::cos(theta);
   s.y_m = airport.tma_radius_m * std::sin(theta);
-  const real s_to_go = flow_distance_to_go_m(to_runway_frame(f, s.x_m, s.y_m), model.flow.max_radius_m);
-  s.z_m = std::clamp(std::tan(model.landing.glide_rad) * s_to_go, 1000.0f, 4000.0f);
+  const real s_to_go = flow_distance_to_go_m(to_runway_frame(f, s.x_m, s.y_m), model.flow);
   s.tas_mps = 128.6f;
-  s.chi_rad = flow_heading(f, model.flow.max_radius_m, s.x_m, s.y_m);
   s.mass_kg = arrival_mass_kg(perf);
+  // SPEC's arrival start is on the glide path from anywhere, tan(beta_f) s. With the
+  // reference profile on, the start is on the profile instead (its level segment lies
+  // below the glide path): an airliner that enters on the glide path at 250 kt has more
+  // energy than idle drag can take off before the gate on the shortest path, and must
+  // stretch it (issue 15; SPEC "Plans a pilot could fly" allows the change).
+  const real start = model.profile.enabled ? profile_height_m(approach_profile_for(perf, model, s), s_to_go)
+                                           : std::tan(model.landing.glide_rad) * s_to_go;
+  s.z_m = std::clamp(start, 1000.0f, 4000.0f);
+  s.chi_rad = flow_heading(f, model.flow, s.x_m, s.y_m);
   return s;
 }
 

@@ -16,6 +16,8 @@
 #include <cmath>
 
 #include "angles.hpp"
+#include "circle_path.hpp"
+#include "intercept_field.hpp"
 #include "hd.hpp"
 #include "runway_frame.hpp"
 
@@ -29,11 +31,7 @@ struct FlowSample {
   RunwayPoint at;    ///< where it was taken, runway frame (theta = atan2(y, x) when needed)
 };
 
-/// Largest rounding error of the bounded field's arc angle: 1 mrad, 15 m of arc at
-/// R_max = 15 km, thousands of times float's error there.
-constexpr real kSweepRoundingRad = 1e-3f;
-
-/// Evaluates the field at p (runway frame). `max_radius_m` <= 0 means pure SPEC E4.
+/// Evaluates the report's field (bounded SPEC E4 circles) at p (runway frame). `max_radius_m` <= 0 means pure SPEC E4.
 TMA_HD inline FlowSample flow_sample(RunwayPoint p, real max_radius_m) {
   const real d2 = p.x_m * p.x_m + p.y_m * p.y_m;
   const real d = std::sqrt(d2);
@@ -51,34 +49,18 @@ TMA_HD inline FlowSample flow_sample(RunwayPoint p, real max_radius_m) {
   }
   // Outside the limit circle on the aircraft's side (the +y side on the axis itself):
   // clockwise around C = (0, +R) for y >= 0, counter-clockwise around (0, -R) for y < 0.
-  // The point is outside that circle (|P - C|^2 = d^2 - 2 R |y| + R^2 > R^2), so a tangent
-  // exists; everything below is vector algebra, with an atan2 only for the two angles.
-  const real side = p.y_m >= 0.0f ? 1.0f : -1.0f;
-  const real r = max_radius_m;
-  const real cy = side * r;
-  const real dx = -p.x_m, dy = cy - p.y_m;  // P to C
-  const real dc = std::sqrt(dx * dx + dy * dy);
-  const real tangent_len = std::sqrt(dc * dc - r * r);
-  // The tangent direction: the unit vector to C turned by alpha towards the side of travel,
-  // sin(alpha) = R / |P - C| and cos(alpha) = tangent / |P - C|.
-  const real inv = 1.0f / dc;
-  const real ux = dx * inv, uy = dy * inv;
-  const real cos_a = tangent_len * inv, sin_a = side * r * inv;
-  const real ex = ux * cos_a - uy * sin_a;
-  const real ey = ux * sin_a + uy * cos_a;
-  // Arc from the tangent point T to the threshold, in the direction of travel: the angle
-  // from T - C round to O - C = (0, -side R), in [0, 2 pi).
-  const real vx = p.x_m + tangent_len * ex;
-  const real vy = p.y_m + tangent_len * ey - cy;
-  real sweep = fast_atan2(vx, -side * vy);
-  if (sweep < 0.0f) sweep += kTwoPi;
-  // In the half plane each circle serves, the arc never wraps round: a tangent point just
-  // past the threshold would need the aircraft on the other side of the axis. Only on the
-  // axis itself (y = 0, the final approach) is the tangent point the threshold, and there
-  // rounding can put it past, adding a whole turn (2 pi R, 94 km) to the distance to go.
-  // Such a sweep is 0.
-  if (sweep > kTwoPi - kSweepRoundingRad) sweep = 0.0f;
-  return {fast_atan2(ey, ex), tangent_len + r * sweep, d, p};
+  const CirclePath c = circle_path(p, p.y_m >= 0.0f ? 1.0f : -1.0f, max_radius_m);
+  return {c.heading, c.length_m, d, p};
+}
+
+/// Evaluates the configured guidance (FlowFieldSettings::kind) at p (runway frame).
+TMA_HD inline FlowSample flow_sample(RunwayPoint p, const FlowFieldSettings& f) {
+  if (f.kind != FlowKind::Intercept) return flow_sample(p, f.max_radius_m);
+  FlowSample out;
+  intercept_field_at(p, f, out.heading, out.distance_m);
+  out.direct_m = std::sqrt(p.x_m * p.x_m + p.y_m * p.y_m);
+  out.at = p;
+  return out;
 }
 
 /// Flow-field heading in the local frame from a sample.
@@ -94,6 +76,21 @@ TMA_HD inline FlowSample flow_sample_at(const RunwayFrame& f, real max_radius_m,
 /// Flow-field heading in the local frame.
 TMA_HD inline real flow_heading(const RunwayFrame& f, real max_radius_m, real x_m, real y_m) {
   return wrap_pi(flow_sample(to_runway_frame(f, x_m, y_m), max_radius_m).heading + f.axis_chi_rad);
+}
+
+/// The configured guidance at a local-frame position.
+TMA_HD inline FlowSample flow_sample_at(const RunwayFrame& f, const FlowFieldSettings& field, real x_m, real y_m) {
+  return flow_sample(to_runway_frame(f, x_m, y_m), field);
+}
+
+/// The configured guidance's heading in the local frame.
+TMA_HD inline real flow_heading(const RunwayFrame& f, const FlowFieldSettings& field, real x_m, real y_m) {
+  return flow_heading_local(f, flow_sample_at(f, field, x_m, y_m));
+}
+
+/// Distance to go along the configured guidance.
+TMA_HD inline real flow_distance_to_go_m(RunwayPoint p, const FlowFieldSettings& field) {
+  return flow_sample(p, field).distance_m;
 }
 
 /// Distance to go along the field line (SPEC E5).

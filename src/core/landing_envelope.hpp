@@ -29,4 +29,9 @@ TMA_HD inline bool in_landing_envelope(const LandingEnvelope& env, const RunwayF
   return in_landing_envelope(env, f, flow_sample_at(f, flow_max_radius_m, s.x_m, s.y_m), s);
 }
 
+TMA_HD inline bool in_landing_envelope(const LandingEnvelope& env, const RunwayFrame& f,
+                                       const FlowFieldSettings& field, const AircraftState& s) {
+  return in_landing_envelope(env, f, flow_sample_at(f, field, s.x_m, s.y_m), s);
+}
+
 } // namespace tma

@@ -18,6 +18,19 @@ struct EnvelopeLimits {
   bool low_altitude_speed_limit = true;   ///< 250 kt below 10,000 ft
   real low_altitude_tas_max_mps = 128.6f;
   real low_altitude_ceiling_m = 3048.0f;
+  /// Climb-angle limits by phase of flight (issue 15: no climb-descend-climb within a
+  /// phase): an arrival never climbs above `arrival_climb_max_rad` and a departure never
+  /// descends below `departure_climb_min_rad`. The defaults are the shared limits (the
+  /// report's formulation); the flyable profiles set both to 0 (level flight allowed).
+  real arrival_climb_max_rad = 10.0f * kDegToRad;
+  real departure_climb_min_rad = -6.0f * kDegToRad;
+  /// Largest change of each control from one step to the next, and from the control flown
+  /// now to a plan's first step (smc_kernels.hpp limit_control_change; 0: unlimited, the
+  /// report's formulation). A plan a pilot can fly changes its climb angle gently: with
+  /// these the flown climb command never jumps, however the particles were drawn.
+  real climb_change_max_rad = 0.0f;
+  real bank_change_max_rad = 0.0f;
+  real throttle_change_max = 0.0f;
 };
 
 /// Cylinder separation minima, centre to centre (SPEC C7, report eq. avoidance).
@@ -53,6 +66,7 @@ struct DepartureWeights {
   real fuel = 0.1f;
   real altitude = 0.25f;
   real speed = 0.25f;
+  real smoothness = 0.0f;  ///< control changes between steps (costs/smoothness.hpp); 0: the report's cost
 };
 
 /// Arrival cost weights (SPEC E7): flow-field heading, descent angle, fuel, and the
@@ -62,6 +76,8 @@ struct ArrivalWeights {
   real descent = 0.65f;
   real fuel = 0.10f;
   real speed = 0.0f;
+  real progress = 0.0f;    ///< cost-to-go (costs/approach_profile.hpp); 0: the report's cost
+  real smoothness = 0.0f;  ///< control changes between steps (costs/smoothness.hpp)
 };
 
 /// Nominal approach-speed profile of the approach-speed term.
@@ -71,15 +87,51 @@ struct ApproachSpeedProfile {
   real ramp_m = 20000.0f;       ///< arc distance over which the speed falls
 };
 
+/// The reference approach profile (costs/approach_profile.hpp): when on, the descent term
+/// scores height against the profile's height at the distance to go instead of the glide
+/// angle from anywhere, and the approach-speed term follows the profile's speed.
+struct ReferenceProfileSettings {
+  bool enabled = false;
+  real angle_scale_rad = 3.0f * kDegToRad;  ///< glide-angle error at which the descent term reaches 0
+  /// The level segment is this many times the distance idle drag needs: slack for a plan
+  /// that starts to slow a little late (at 1 the profile leaves none, and a late start
+  /// meets the gate too fast).
+  real decel_margin = 1.3f;
+};
+
+/// Control changes between consecutive steps at which the smoothness term reaches 0.
+struct SmoothnessScales {
+  real throttle = 0.2f;
+  real bank_rad = 10.0f * kDegToRad;
+  real climb_rad = 1.0f * kDegToRad;
+};
+
 /// Scales of the terms that have no natural bound (SPEC E8).
 struct CostScales {
   real speed_mps = 50.0f;
   real descent_rad = 10.0f * kDegToRad;
 };
 
-/// Arrival flow field (flow_field.hpp): SPEC E4 circles, bounded in radius.
+/// Which arrival guidance the heading term follows (flow_field.hpp).
+enum class FlowKind : int {
+  Circles = 0,    ///< the report's field: SPEC E4 circles through the threshold, bounded in radius
+  Intercept = 1,  ///< joins the runway axis outside the gate (intercept_field.hpp)
+};
+
+/// Arrival guidance: SPEC E4 circles bounded in radius, or the intercept field.
 struct FlowFieldSettings {
-  real max_radius_m = 15000.0f;  ///< R_max; 0 = unbounded (pure SPEC E4)
+  FlowKind kind = FlowKind::Circles;
+  real max_radius_m = 15000.0f;  ///< Circles: R_max; 0 = unbounded (pure SPEC E4)
+  /// Intercept: field lines within `capture_cone_rad` of the axis (seen from the threshold)
+  /// turn onto it with an offset `capture_gain` times their angle, at most
+  /// `capture_max_rad` (a localiser capture); from elsewhere they fly the shortest
+  /// tangent-and-turn path (radius `turn_radius_m`) to the join point on the axis,
+  /// `join_distance_m` from the threshold, which is outside the landing gate.
+  real capture_cone_rad = 12.0f * kDegToRad;
+  real capture_gain = 3.0f;
+  real capture_max_rad = 30.0f * kDegToRad;
+  real join_distance_m = 18000.0f;
+  real turn_radius_m = 4000.0f;
 };
 
 /// Everything the rollout needs besides the aircraft themselves.
@@ -95,6 +147,8 @@ struct ModelSettings {
   DepartureWeights departure_weights;
   ArrivalWeights arrival_weights;
   ApproachSpeedProfile approach_speed;
+  ReferenceProfileSettings profile;
+  SmoothnessScales smoothness;
   CostScales scales;
 };
 

@@ -53,6 +53,10 @@ UpdateResult MpcController::update(std::uint32_t update_index,
     t.desired_bearing_rad = a.desired_bearing_rad;
     t.target_alt_m = a.target_alt_m;
     t.target_tas_mps = a.target_tas_mps;
+    if (auto flown = shifted_plan(a.id, 0); flown && !flown->empty()) {
+      t.previous_control = flown->front();  // the control the last update gave it
+      t.has_previous = 1;
+    }
     problem.tasks.push_back(t);
     if (auto prev = shifted_plan(a.id, 1); prev && static_cast<int>(prev->size()) == h) {
       std::copy(prev->begin(), prev->end(), warm.begin() + i * h);

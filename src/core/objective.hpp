@@ -16,6 +16,8 @@ struct CostBreakdown {
   real speed = 0;
   real heading = 0;
   real descent = 0;
+  real progress = 0;    ///< arrivals: cost-to-go (costs/approach_profile.hpp)
+  real smoothness = 0;  ///< control changes (costs/smoothness.hpp)
   real total = 0;
 };
 
@@ -24,6 +26,10 @@ struct TermSums {
   real a = 0;  ///< departure bearing | arrival heading
   real b = 0;  ///< departure altitude | arrival descent angle
   real c = 0;  ///< departure speed | arrival approach speed
+  real smooth = 0;  ///< smoothness, both roles
+  /// Arrivals: distance to go after the last predicted step (the progress term's end);
+  /// negative once the plan has entered the landing envelope.
+  real last_distance_m = 0;
   real burn_kg = 0;
 };
 
@@ -36,20 +42,26 @@ TMA_HD inline CostBreakdown departure_objective(const DepartureWeights& w, const
   c.altitude = s.b * inv_h;
   c.speed = s.c * inv_h;
   c.fuel = fuel_term;
-  c.total = w.bearing * c.bearing + w.fuel * c.fuel + w.altitude * c.altitude + w.speed * c.speed;
+  c.smoothness = s.smooth * inv_h;
+  c.total = w.bearing * c.bearing + w.fuel * c.fuel + w.altitude * c.altitude + w.speed * c.speed +
+            w.smoothness * c.smoothness;
   return c;
 }
 
-/// J^A_T = sum alpha~_j J^A_j (SPEC E7 weights, plus the optional approach-speed term).
+/// J^A_T = sum alpha~_j J^A_j (SPEC E7 weights, plus the optional approach-speed,
+/// progress and smoothness terms).
 TMA_HD inline CostBreakdown arrival_objective(const ArrivalWeights& w, const TermSums& s,
-                                              int horizon, real fuel_term) {
+                                              int horizon, real fuel_term, real progress_term) {
   const real inv_h = 1.0f / static_cast<real>(horizon);
   CostBreakdown c;
   c.heading = s.a * inv_h;
   c.descent = s.b * inv_h;
   c.speed = s.c * inv_h;
   c.fuel = fuel_term;
-  c.total = w.heading * c.heading + w.descent * c.descent + w.fuel * c.fuel + w.speed * c.speed;
+  c.progress = progress_term;
+  c.smoothness = s.smooth * inv_h;
+  c.total = w.heading * c.heading + w.descent * c.descent + w.fuel * c.fuel + w.speed * c.speed +
+            w.progress * c.progress + w.smoothness * c.smoothness;
   return c;
 }
 

@@ -129,7 +129,7 @@ void Plant::finish_if_done(std::size_t i) {
   const bool finish_now = [&] {
     if (s.z_m < 0.0f) { r.outcome = Outcome::Failed; r.failure = "flew into the ground"; return true; }
     if (s.mass_kg < perf.oew_kg) { r.outcome = Outcome::Failed; r.failure = "out of fuel"; return true; }
-    if (a.role == Role::Arrival && in_landing_envelope(model_.landing, arrival_rwy_, model_.flow.max_radius_m, s)) {
+    if (a.role == Role::Arrival && in_landing_envelope(model_.landing, arrival_rwy_, model_.flow, s)) {
       r.outcome = Outcome::Landed;
       return true;
     }

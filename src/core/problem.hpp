@@ -2,6 +2,7 @@
 /// @file problem.hpp
 /// @brief One MPC update's optimisation problem in plain, device-friendly form.
 #include "aircraft_state.hpp"
+#include "approach_profile_params.hpp"
 #include "model_settings.hpp"
 #include "performance_params.hpp"
 #include "runway_frame.hpp"
@@ -20,6 +21,14 @@ struct AircraftTask {
   real fuel_max_kg = 1.0f;        ///< F_max = H dt FF(T_max) at the current state (SPEC E3)
   real climb_reach_m = 0;         ///< dt v_max sin(gamma_max): altitude term's reach per step
   real descent_reach_m = 0;       ///< dt v_max sin(-gamma_min)
+  /// The control the aircraft flies now (the first step of its previous plan), against
+  /// which the smoothness term scores the plan's first step; has_previous = 0: none known.
+  Control previous_control;
+  int has_previous = 0;
+  /// Arrivals with the reference profile (costs/approach_profile.hpp): the profile, and
+  /// the distance to go at the start of the horizon (the progress term's start).
+  ApproachProfile profile;
+  real start_distance_m = 0;
 };
 
 /// Everything a rollout reads; pointers refer to host or device arrays.

@@ -7,12 +7,14 @@
 
 #include "aircraft_state.hpp"
 #include "control_trig.hpp"
+#include "costs/approach_profile.hpp"
 #include "costs/approach_speed.hpp"
 #include "costs/arrival_heading.hpp"
 #include "costs/departure_altitude.hpp"
 #include "costs/departure_bearing.hpp"
 #include "costs/descent_angle.hpp"
 #include "costs/fuel.hpp"
+#include "costs/smoothness.hpp"
 #include "costs/speed.hpp"
 #include "dynamics.hpp"
 #include "flight_envelope.hpp"
@@ -80,12 +82,13 @@ struct alignas(16) AirTrackStep {
   AirStep air;
   AeroConfig config;
   unsigned envelope_violations;
+  real smooth;  ///< the smoothness term of the step's control (wind-free too)
 };
 
 /// UnaryViolation bits of predicted step k: control c and the state s after the step.
-TMA_HD inline unsigned step_envelope_violations(const ProblemView& pv, const PerformanceParams& perf, const Control& c,
-                                                const AircraftState& s) {
-  return check_control_envelope(pv.model.envelope, c) | check_state_envelope(pv.model.envelope, s, perf.oew_kg);
+TMA_HD inline unsigned step_envelope_violations(const ProblemView& pv, const PerformanceParams& perf, Role role,
+                                                const Control& c, const AircraftState& s) {
+  return check_control_envelope(phase_envelope(pv.model.envelope, role), c) | check_state_envelope(pv.model.envelope, s, perf.oew_kg);
 }
 
 /// A sample's use of its particle's track (air_track): `steps` holds one AirTrackStep per
@@ -104,6 +107,18 @@ struct RolloutRecord {
   CostBreakdown* costs = nullptr;       ///< [n_aircraft]
 };
 
+/// The smoothness term of predicted step k (0-based) of the aircraft whose controls start at
+/// controls[at - k]: against the previous step's control, or at k = 0 against the control
+/// flown now (none known: 1). Computed only where a smoothness weight is set.
+TMA_HD inline real step_smoothness_score(const ProblemView& pv, const AircraftTask& t, const Control* controls, int at,
+                                         int k) {
+  const real w = t.role == Role::Arrival ? pv.model.arrival_weights.smoothness : pv.model.departure_weights.smoothness;
+  if (w <= 0.0f) return 1.0f;
+  if (k == 0 && t.has_previous == 0) return 1.0f;
+  const Control from = k == 0 ? t.previous_control : controls[at - 1];
+  return control_change_score(pv.model.smoothness, from, controls[at]);
+}
+
 /// Adds the per-step terms of one aircraft at predicted step j (1-based). The arrival
 /// terms and the landing check share one flow-field sample; returns whether an arrival is
 /// inside the landing envelope.
@@ -111,14 +126,23 @@ TMA_HD inline bool accumulate_step_terms(const ProblemView& pv, const AircraftTa
                                          const AircraftState& s, int j, TermSums& sums) {
   const ModelSettings& m = pv.model;
   if (t.role == Role::Arrival) {
-    const FlowSample flow = flow_sample_at(pv.arrival_runway, m.flow.max_radius_m, s.x_m, s.y_m);
+    const FlowSample flow = flow_sample_at(pv.arrival_runway, m.flow, s.x_m, s.y_m);
     sums.a += arrival_heading_score(pv.arrival_runway, flow, s.chi_rad);
-    sums.b += descent_angle_score(flow, s.z_m, m.landing.glide_rad, m.scales.descent_rad);
-    if (m.arrival_weights.speed > 0.0f) {
-      sums.c += approach_speed_score(m.approach_speed, m.landing.radius_m, flow.distance_m, s.tas_mps,
-                                     m.scales.speed_mps);
+    if (m.profile.enabled) {
+      sums.b += profile_height_score(t.profile, flow.distance_m, s.z_m, m.profile.angle_scale_rad);
+      if (m.arrival_weights.speed > 0.0f) {
+        sums.c += profile_speed_score(t.profile, flow.distance_m, s.tas_mps, m.scales.speed_mps);
+      }
+    } else {
+      sums.b += descent_angle_score(flow, s.z_m, m.landing.glide_rad, m.scales.descent_rad);
+      if (m.arrival_weights.speed > 0.0f) {
+        sums.c += approach_speed_score(m.approach_speed, m.landing.radius_m, flow.distance_m, s.tas_mps,
+                                       m.scales.speed_mps);
+      }
     }
-    return in_landing_envelope(m.landing, pv.arrival_runway, flow, s);
+    const bool landed = in_landing_envelope(m.landing, pv.arrival_runway, flow, s);
+    sums.last_distance_m = landed ? -1.0f : flow.distance_m;
+    return landed;
   }
   sums.a += departure_bearing_score(s.x_m, s.y_m, t.desired_bearing_rad);
   sums.b += departure_altitude_score(s.z_m, t.initial.z_m, t.target_alt_m, j, t.climb_reach_m,
@@ -142,6 +166,7 @@ TMA_HD inline void rollout_aircraft_step(const ProblemView& pv, int i, int k, co
     sums.a += 1.0f;
     sums.b += 1.0f;
     sums.c += 1.0f;
+    sums.smooth += 1.0f;
     return;
   }
   if (has_left_envelope(out)) return;
@@ -154,16 +179,18 @@ TMA_HD inline void rollout_aircraft_step(const ProblemView& pv, int i, int k, co
     const StepResult r = step_with_wind(s, on.air, w, pv.model.dt_s);
     s = r.next;
     sums.burn_kg += r.fuel_kg;
+    sums.smooth += on.smooth;
     note_violations(out, on.envelope_violations, k);
   } else {  // off the track: the control and its trigonometry are needed only here
     const Control c = controls[at];
+    sums.smooth += step_smoothness_score(pv, t, controls, at, k);
     const ControlTrig ct = trig != nullptr ? trig[at] : control_trig(c);
     const AirStep air = step_air(perf, cfg, s, c, ct, pv.model.dt_s);
     if (track != nullptr) track->following = false;
     const StepResult r = step_with_wind(s, air, w, pv.model.dt_s);
     s = r.next;
     sums.burn_kg += r.fuel_kg;
-    note_violations(out, step_envelope_violations(pv, perf, c, s), k);
+    note_violations(out, step_envelope_violations(pv, perf, t.role, c, s), k);
   }
   const bool in_envelope = accumulate_step_terms(pv, t, s, k + 1, sums);
   if (in_envelope && out.landed_step == 0) out.landed_step = k + 1;
@@ -173,8 +200,14 @@ TMA_HD inline void rollout_aircraft_step(const ProblemView& pv, int i, int k, co
 TMA_HD inline CostBreakdown rollout_aircraft_costs(const ProblemView& pv, int i, const TermSums& sums) {
   const AircraftTask& t = pv.tasks[i];
   const real fuel_term = fuel_score(sums.burn_kg, t.fuel_max_kg);
-  return t.role == Role::Arrival ? arrival_objective(pv.model.arrival_weights, sums, pv.model.horizon, fuel_term)
-                                 : departure_objective(pv.model.departure_weights, sums, pv.model.horizon, fuel_term);
+  if (t.role != Role::Arrival) {
+    return departure_objective(pv.model.departure_weights, sums, pv.model.horizon, fuel_term);
+  }
+  const real progress = pv.model.arrival_weights.progress > 0.0f
+                            ? progress_score(t.profile, t.start_distance_m, sums.last_distance_m,
+                                             static_cast<real>(pv.model.horizon) * pv.model.dt_s)
+                            : 0.0f;
+  return arrival_objective(pv.model.arrival_weights, sums, pv.model.horizon, fuel_term, progress);
 }
 
 /// The wind-free track of aircraft i under `controls` (trig as for rollout_aircraft_step):
@@ -202,7 +235,8 @@ TMA_HD inline void air_track(const ProblemView& pv, int i, const Control* contro
     step.config = aero_config_for(pv.model.approach, t.role, pv.arrival_runway, s);
     step.air = step_air(perf, step.config, s, c, ct, dt);
     s = step_with_wind(s, step.air, w, dt).next;
-    step.envelope_violations = step_envelope_violations(pv, perf, c, s);
+    step.envelope_violations = step_envelope_violations(pv, perf, t.role, c, s);
+    step.smooth = step_smoothness_score(pv, t, controls, at, k);
     steps[k] = step;
   }
 }

@@ -9,6 +9,7 @@
 #include "hd.hpp"
 #include "model_settings.hpp"
 #include "philox.hpp"
+#include "problem.hpp"
 #include "smc_settings.hpp"
 
 namespace tma {
@@ -34,6 +35,48 @@ TMA_HD inline Control perturb_control(const EnvelopeLimits& e, const Perturbatio
   c.bank_rad = clamp_real(c.bank_rad + p.bank_rad * rng.normal(), -e.bank_max_rad, e.bank_max_rad);
   c.climb_rad = clamp_real(c.climb_rad + p.climb_rad * rng.normal(), e.climb_min_rad, e.climb_max_rad);
   return c;
+}
+
+/// Moves c to within the envelope's largest change per step of `from` (limits of 0 do
+/// nothing): the projection that keeps every particle's plan within the control rates.
+TMA_HD inline Control limit_control_change(const EnvelopeLimits& e, const Control& from, Control c) {
+  if (e.throttle_change_max > 0.0f) {
+    c.throttle = clamp_real(c.throttle, from.throttle - e.throttle_change_max, from.throttle + e.throttle_change_max);
+  }
+  if (e.bank_change_max_rad > 0.0f) {
+    c.bank_rad = clamp_real(c.bank_rad, from.bank_rad - e.bank_change_max_rad, from.bank_rad + e.bank_change_max_rad);
+  }
+  if (e.climb_change_max_rad > 0.0f) {
+    c.climb_rad = clamp_real(c.climb_rad, from.climb_rad - e.climb_change_max_rad, from.climb_rad + e.climb_change_max_rad);
+  }
+  return c;
+}
+
+/// Applies limit_control_change along one aircraft's plan of h steps, from the control
+/// flown now when it is known. The envelope's bounds hold afterwards too: `from` is inside
+/// them and the projection moves each control towards it.
+TMA_HD inline void limit_plan_changes(const EnvelopeLimits& e, const Control* flown, Control* plan, int h) {
+  for (int k = 0; k < h; ++k) {
+    Control c = plan[k];
+    if (k > 0) c = limit_control_change(e, plan[k - 1], c);
+    else if (flown != nullptr) c = limit_control_change(e, *flown, c);
+    // A control flown under other limits (a profile changed mid-flight) can lie outside
+    // these bounds: the bounds win over the rate.
+    c.bank_rad = clamp_real(c.bank_rad, -e.bank_max_rad, e.bank_max_rad);
+    c.climb_rad = clamp_real(c.climb_rad, e.climb_min_rad, e.climb_max_rad);
+    c.throttle = clamp_real(c.throttle, 0.0f, 1.0f);
+    plan[k] = c;
+  }
+}
+
+/// Whether any change limit is set (the report's formulation has none).
+TMA_HD inline bool limits_control_changes(const EnvelopeLimits& e) {
+  return e.climb_change_max_rad > 0.0f || e.bank_change_max_rad > 0.0f || e.throttle_change_max > 0.0f;
+}
+
+/// The control an aircraft flies now, when its task knows it (AircraftTask::has_previous).
+TMA_HD inline const Control* flown_control(const AircraftTask& t) {
+  return t.has_previous != 0 ? &t.previous_control : nullptr;
 }
 
 /// Systematic resampling: the ancestor of new particle l is the first index whose

@@ -2,10 +2,52 @@
 
 #include <cmath>
 
+#include "control_trig.hpp"
+#include "dynamics.hpp"
+#include "flow_field.hpp"
 #include "fuel_flow.hpp"
 #include "thrust.hpp"
 
 namespace tma {
+
+real idle_level_decel_distance_m(const PerformanceParams& perf, const ModelSettings& m, real z_m, real from_tas_mps,
+                                 real to_tas_mps, real mass_kg) {
+  AircraftState s;
+  s.z_m = z_m;
+  s.tas_mps = from_tas_mps;
+  s.mass_kg = mass_kg;
+  const Control idle{0.0f, 0.0f, 0.0f};
+  const ControlTrig trig = control_trig(idle);
+  constexpr real kDt = 1.0f;
+  real distance = 0.0f;
+  // At most 15 minutes: a type whose drag cannot slow it is given that much and no more.
+  for (int k = 0; k < 900 && s.tas_mps > to_tas_mps; ++k) {
+    // The configuration the plant flies there (aero_config_for): inside the approach
+    // distance by construction, so flaps below tas_below and the gear below gear_below.
+    AeroConfig cfg = AeroConfig::Clean;
+    if (s.tas_mps < m.approach.tas_below_mps) {
+      cfg = z_m < m.approach.gear_below_m ? AeroConfig::ApproachGearDown : AeroConfig::Approach;
+    }
+    const AirStep a = step_air(perf, cfg, s, idle, trig, kDt);
+    distance += kDt * 0.5f * (s.tas_mps + a.tas_mps);
+    s.tas_mps = a.tas_mps;
+    s.mass_kg = a.mass_kg;
+  }
+  return distance;
+}
+
+ApproachProfile approach_profile_for(const PerformanceParams& perf, const ModelSettings& m,
+                                     const AircraftState& now) {
+  ApproachProfile p;
+  p.gate_m = m.landing.radius_m;
+  p.glide_tan = std::tan(m.landing.glide_rad);
+  p.gate_z_m = p.glide_tan * p.gate_m;
+  p.gate_tas_mps = m.approach_speed.gate_tas_mps;
+  p.entry_tas_mps = std::fmax(now.tas_mps, p.gate_tas_mps);
+  p.decel_m = m.profile.decel_margin *
+              idle_level_decel_distance_m(perf, m, p.gate_z_m, p.entry_tas_mps, p.gate_tas_mps, now.mass_kg);
+  return p;
+}
 
 void prepare_tasks(SmcProblem& problem) {
   const ModelSettings& m = problem.model;
@@ -16,6 +58,10 @@ void prepare_tasks(SmcProblem& problem) {
     const real v_max = m.envelope.tas_max_mps;
     t.climb_reach_m = m.dt_s * v_max * std::sin(m.envelope.climb_max_rad);
     t.descent_reach_m = m.dt_s * v_max * std::sin(-m.envelope.climb_min_rad);
+    if (t.role == Role::Arrival && m.profile.enabled) {
+      t.profile = approach_profile_for(p, m, t.initial);
+      t.start_distance_m = flow_sample_at(problem.arrival_runway, m.flow, t.initial.x_m, t.initial.y_m).distance_m;
+    }
   }
 }
 

@@ -32,7 +32,17 @@ struct SmcProblem {
 };
 
 /// Fills the per-update normalisers of each task: F_max = H dt FF(T_max) at the current
-/// state (SPEC E3) and the altitude term's reach per step at gamma_max and v_max (SPEC E8).
+/// state (SPEC E3) and the altitude term's reach per step at gamma_max and v_max (SPEC E8);
+/// with the reference profile on, each arrival's profile and distance to go.
 void prepare_tasks(SmcProblem& problem);
+
+/// Distance an aircraft flies level at height z_m with idle thrust while it slows from
+/// from_tas to to_tas, in the configuration the plant gives it near the runway (flaps
+/// below ApproachConfigSettings::tas_below_mps): the reference profile's level segment.
+real idle_level_decel_distance_m(const PerformanceParams& perf, const ModelSettings& m, real z_m, real from_tas_mps,
+                                 real to_tas_mps, real mass_kg);
+
+/// The reference approach profile (costs/approach_profile.hpp) of an arrival flying `now`.
+ApproachProfile approach_profile_for(const PerformanceParams& perf, const ModelSettings& m, const AircraftState& now);
 
 } // namespace tma

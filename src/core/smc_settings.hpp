@@ -36,6 +36,10 @@ struct SmcSettings {
   /// step; a further fraction holds perturbed copies of it.
   bool warm_start = true;
   double warm_start_fraction = 0.1;
+  /// Initial particles hold one uniform control over the whole horizon instead of a new
+  /// one each step (perturbations correlated across the horizon: issue 15's smooth plans).
+  /// The same random numbers are drawn either way.
+  bool hold_initial_controls = false;
   /// When no particle keeps an aircraft feasible, resampling weights its plans by
   /// exp(gain * mean predicted steps held) (smc_kernels.hpp resampling_log_weight).
   double infeasible_survival_gain = 2.0;

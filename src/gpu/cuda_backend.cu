@@ -59,24 +59,26 @@ class DeviceArray {
 
 /// Algorithm 1 line "initial": uniform controls; warm-start particles take the previous
 /// plan (exactly in particle 0, perturbed after). Same stream use as the CPU backend.
-__global__ void init_controls_kernel(ProblemView pv, int particles, int warm_particles, std::uint64_t seed,
-                                     std::uint32_t update, PerturbationSigma sigma, const Control* warm,
-                                     const unsigned char* warm_mask, Control* controls) {
+__global__ void init_controls_kernel(ProblemView pv, int particles, int warm_particles, int hold_controls,
+                                     std::uint64_t seed, std::uint32_t update, PerturbationSigma sigma,
+                                     const Control* warm, const unsigned char* warm_mask, Control* controls) {
   const int l = blockIdx.x * blockDim.x + threadIdx.x;
   if (l >= particles) return;
   const int n = pv.n_aircraft, h = pv.model.horizon;
   RngStream rng(seed, RngPurpose::InitialControls, update, 0, static_cast<std::uint32_t>(l), 0);
   Control* c = controls + static_cast<std::size_t>(l) * n * h;
   for (int i = 0; i < n; ++i) {
+    const EnvelopeLimits phase = phase_envelope(pv.model.envelope, pv.tasks[i].role);
     for (int k = 0; k < h; ++k) {
       const int idx = i * h + k;
-      const Control uniform = uniform_control(pv.model.envelope, rng);
+      const Control uniform = uniform_control(phase, rng);
       if (l < warm_particles && warm_mask[i] != 0) {
-        c[idx] = l == 0 ? warm[idx] : perturb_control(pv.model.envelope, sigma, warm[idx], rng);
+        c[idx] = l == 0 ? warm[idx] : perturb_control(phase, sigma, warm[idx], rng);
       } else {
-        c[idx] = uniform;
+        c[idx] = hold_controls != 0 && k > 0 ? c[idx - 1] : uniform;
       }
     }
+    if (limits_control_changes(phase)) limit_plan_changes(phase, flown_control(pv.tasks[i]), c + i * h, h);
   }
 }
 
@@ -211,7 +213,9 @@ __global__ void resample_perturb_kernel(ProblemView pv, int particles, std::uint
   const int a = systematic_ancestor(cdf + static_cast<std::size_t>(i) * particles, particles, r.uniform(), l);
   const Control* from = src + static_cast<std::size_t>(a) * n * h + i * h;
   Control* to = dst + static_cast<std::size_t>(l) * n * h + i * h;
-  for (int k = 0; k < h; ++k) to[k] = perturb_control(pv.model.envelope, sigma, from[k], rng);
+  const EnvelopeLimits phase = phase_envelope(pv.model.envelope, pv.tasks[i].role);
+  for (int k = 0; k < h; ++k) to[k] = perturb_control(phase, sigma, from[k], rng);
+  if (limits_control_changes(phase)) limit_plan_changes(phase, flown_control(pv.tasks[i]), to, h);
 }
 
 int blocks_for(int count, int threads) { return (count + threads - 1) / threads; }
@@ -325,7 +329,7 @@ BackendStatus CudaBackend::load(const SmcProblem& problem, const SmcSettings& se
   TMA_TRY(check(cudaMemcpy(m.warm_mask.get(), mask.data(), mask.size(), cudaMemcpyHostToDevice), "copy warm mask"));
   const int tpb = m.threads_per_particle_kernel;
   init_controls_kernel<<<blocks_for(settings.particles, tpb), tpb>>>(
-      m.view, settings.particles, warm_particles, settings.seed, update, settings.perturbation, m.warm.get(),
+      m.view, settings.particles, warm_particles, settings.hold_initial_controls ? 1 : 0, settings.seed, update, settings.perturbation, m.warm.get(),
       m.warm_mask.get(), m.controls.get());
   TMA_TRY(check(cudaGetLastError(), "init_controls_kernel"));
   m.last_iteration = 0;

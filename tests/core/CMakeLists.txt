@@ -7,6 +7,9 @@ tma_add_test(test_core
     test_determinism.cpp
     test_dynamics.cpp
     test_flow_field.cpp
+    test_flight_quality.cpp
+    test_intercept_field.cpp
+    test_approach_profile.cpp
     test_infeasible.cpp
     test_optimiser.cpp
     test_plant_release.cpp

@@ -76,9 +76,18 @@ TEST(DescentAngle, OneOnNominalPathZeroAtScale) {
 
 TEST(Objective, WeightsOfTheReportGiveOneWhenEveryTermIsOne) {
   const int h = 6;
-  TermSums all_one{6.0f, 6.0f, 6.0f, 0.0f};
+  TermSums all_one{6.0f, 6.0f, 6.0f, 6.0f};
   EXPECT_NEAR(departure_objective(DepartureWeights{}, all_one, h, 1.0f).total, 1.0f, kTol);
-  EXPECT_NEAR(arrival_objective(ArrivalWeights{}, all_one, h, 1.0f).total, 1.0f, kTol);
+  EXPECT_NEAR(arrival_objective(ArrivalWeights{}, all_one, h, 1.0f, 1.0f).total, 1.0f, kTol);
+  // With the progress and smoothness terms weighted (the flyable profiles), still 1.
+  const ArrivalWeights flyable{0.25f, 0.25f, 0.10f, 0.15f, 0.15f, 0.10f};
+  const CostBreakdown c = arrival_objective(flyable, all_one, h, 1.0f, 1.0f);
+  EXPECT_NEAR(c.total, 1.0f, kTol);
+  EXPECT_NEAR(arrival_objective(flyable, all_one, h, 1.0f, 0.0f).total, 0.85f, kTol);  // no progress
+  DepartureWeights smooth_departure{0.35f, 0.10f, 0.25f, 0.20f, 0.10f};
+  TermSums jagged = all_one;
+  jagged.smooth = 0.0f;
+  EXPECT_NEAR(departure_objective(smooth_departure, jagged, h, 1.0f).total, 0.9f, kTol);
   TermSums zero{};
   EXPECT_NEAR(departure_objective(DepartureWeights{}, zero, h, 0.0f).total, 0.0f, kTol);
   // Report table "coeff": bearing 0.4 alone.

@@ -24,7 +24,7 @@ TMA_HD inline ProbeOutput probe_one(const PerformanceParams& p, const ModelSetti
   o.thrust_max_n = lim.max_n;
   o.drag_n = drag_n(p, cfg, in.state.mass_kg, in.state.tas_mps, in.state.z_m, in.control.climb_rad, in.control.bank_rad);
   o.fuel_kgps = fuel_flow_kgps(p, r.thrust_n);
-  const FlowSample fs = flow_sample_at(f, m.flow.max_radius_m, in.state.x_m, in.state.y_m);
+  const FlowSample fs = flow_sample_at(f, m.flow, in.state.x_m, in.state.y_m);
   o.flow_heading = fs.heading;
   o.flow_distance_m = fs.distance_m;
   o.heading_score = arrival_heading_score(f, fs, in.state.chi_rad);

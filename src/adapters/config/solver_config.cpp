@@ -30,6 +30,11 @@ void read_envelope(ConfigNode n, EnvelopeLimits& e) {
   read_real(n, "tas_min_mps", e.tas_min_mps, 30, 150);
   read_real(n, "tas_max_mps", e.tas_max_mps, 80, 320);
   e.low_altitude_speed_limit = n.boolean("speed_limit_250kt_below_10000ft", e.low_altitude_speed_limit);
+  read_deg(n, "arrival_climb_max_deg", e.arrival_climb_max_rad, 0, 20);
+  read_deg(n, "departure_climb_min_deg", e.departure_climb_min_rad, -15, 0);
+  read_deg(n, "climb_change_max_deg", e.climb_change_max_rad, 0, 20);
+  read_deg(n, "bank_change_max_deg", e.bank_change_max_rad, 0, 90);
+  read_real(n, "throttle_change_max", e.throttle_change_max, 0, 1);
   n.finish();
   if (e.z_min_m >= e.z_max_m) throw ConfigError(n.file(), n.key_path("altitude_min_m"), "must be below altitude_max_m");
   if (e.tas_min_mps >= e.tas_max_mps) throw ConfigError(n.file(), n.key_path("tas_min_mps"), "must be below tas_max_mps");
@@ -70,15 +75,18 @@ void read_weights(ConfigNode n, DepartureWeights& d, ArrivalWeights& a) {
   read_real(dn, "fuel", d.fuel, 0, 1);
   read_real(dn, "altitude", d.altitude, 0, 1);
   read_real(dn, "speed", d.speed, 0, 1);
+  read_real(dn, "smoothness", d.smoothness, 0, 1);
   dn.finish();
-  check_sum_one(n, "departure", d.bearing + d.fuel + d.altitude + d.speed);
+  check_sum_one(n, "departure", d.bearing + d.fuel + d.altitude + d.speed + d.smoothness);
   ConfigNode an = n.child("arrival");
   read_real(an, "heading", a.heading, 0, 1);
   read_real(an, "descent", a.descent, 0, 1);
   read_real(an, "fuel", a.fuel, 0, 1);
   read_real(an, "approach_speed", a.speed, 0, 1);
+  read_real(an, "progress", a.progress, 0, 1);
+  read_real(an, "smoothness", a.smoothness, 0, 1);
   an.finish();
-  check_sum_one(n, "arrival", a.heading + a.descent + a.fuel + a.speed);
+  check_sum_one(n, "arrival", a.heading + a.descent + a.fuel + a.speed + a.progress + a.smoothness);
   n.finish();
 }
 
@@ -86,6 +94,32 @@ void read_approach_speed(ConfigNode n, ApproachSpeedProfile& p) {
   read_real(n, "entry_tas_mps", p.entry_tas_mps, 60, 200);
   read_real(n, "gate_tas_mps", p.gate_tas_mps, 50, 150);
   read_real(n, "ramp_m", p.ramp_m, 1000, 100000);
+  n.finish();
+}
+
+void read_flow_field(ConfigNode n, FlowFieldSettings& f) {
+  const std::string kind = n.text("kind", f.kind == FlowKind::Intercept ? "intercept" : "circles", {"circles", "intercept"});
+  f.kind = kind == "intercept" ? FlowKind::Intercept : FlowKind::Circles;
+  read_real(n, "max_radius_m", f.max_radius_m, 0, 200000);
+  read_deg(n, "capture_cone_deg", f.capture_cone_rad, 1, 30);
+  read_real(n, "capture_gain", f.capture_gain, 1, 10);
+  read_deg(n, "capture_max_deg", f.capture_max_rad, 5, 45);
+  read_real(n, "join_distance_m", f.join_distance_m, 2000, 60000);
+  read_real(n, "turn_radius_m", f.turn_radius_m, 500, 20000);
+  n.finish();
+}
+
+void read_profile(ConfigNode n, ReferenceProfileSettings& p) {
+  p.enabled = n.boolean("enabled", p.enabled);
+  read_deg(n, "angle_scale_deg", p.angle_scale_rad, 0.1, 20);
+  read_real(n, "decel_margin", p.decel_margin, 1, 3);
+  n.finish();
+}
+
+void read_smoothness(ConfigNode n, SmoothnessScales& s) {
+  read_real(n, "throttle", s.throttle, 0.01, 1);
+  read_deg(n, "bank_deg", s.bank_rad, 0.1, 50);
+  read_deg(n, "climb_deg", s.climb_rad, 0.05, 16);
   n.finish();
 }
 
@@ -115,6 +149,7 @@ SolverConfig read_solver_config(ConfigNode& node) {
   c.smc.threads = static_cast<int>(smc.integer("threads", c.smc.threads, 0, 1024));
   c.smc.warm_start = smc.boolean("warm_start", c.smc.warm_start);
   c.smc.warm_start_fraction = smc.number("warm_start_fraction", c.smc.warm_start_fraction, 0, 1);
+  c.smc.hold_initial_controls = smc.boolean("hold_initial_controls", c.smc.hold_initial_controls);
   c.smc.infeasible_survival_gain = smc.number("infeasible_survival_gain", c.smc.infeasible_survival_gain, 0, 20);
   ConfigNode sch = smc.child("schedule");
   c.smc.schedule.base = sch.number("base", c.smc.schedule.base, 1, 1000);
@@ -140,16 +175,18 @@ SolverConfig read_solver_config(ConfigNode& node) {
   read_envelope(model.child("envelope"), c.model.envelope);
   read_separation(model.child("separation"), c.model.separation);
   read_landing(model.child("landing"), c.model.landing);
-  {
-    ConfigNode flow = model.child("flow_field");
-    read_real(flow, "max_radius_m", c.model.flow.max_radius_m, 0, 200000);
-    flow.finish();
-  }
+  read_flow_field(model.child("flow_field"), c.model.flow);
   read_approach(model.child("approach_configuration"), c.model.approach);
   read_weights(model.child("weights"), c.model.departure_weights, c.model.arrival_weights);
   read_approach_speed(model.child("approach_speed"), c.model.approach_speed);
   read_scales(model.child("scales"), c.model.scales);
+  read_profile(model.child("reference_profile"), c.model.profile);
+  read_smoothness(model.child("smoothness_scales"), c.model.smoothness);
   model.finish();
+  if (c.model.flow.kind == FlowKind::Intercept && c.model.flow.join_distance_m <= c.model.landing.radius_m) {
+    throw ConfigError(node.file(), node.key_path("model.flow_field.join_distance_m"),
+                      "must be beyond the landing gate (model.landing.radius_m)");
+  }
   node.finish();
   return c;
 }

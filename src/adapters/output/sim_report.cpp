@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/angles.hpp"
+#include "core/flight_quality.hpp"
 
 namespace tma::output {
 
@@ -52,6 +53,10 @@ void write_results_json(const std::string& path, const RunInfo& info, const SimR
     o["separation_losses"] = a.separation_losses;
     o["envelope_violations"] = a.envelope_violations;
     if (a.role == Role::Departure && a.outcome == Outcome::Exited) o["exit_bearing_error_deg"] = a.final_bearing_error_deg;
+    const FlightQuality q = flight_quality(a.role, rows_of(r.trajectory, a.id));
+    o["quality"] = {{"total_turn_deg", q.total_turn_deg},
+                    {a.role == Role::Arrival ? "height_regained_m" : "height_lost_m", q.height_reversal_m},
+                    {"steady_climb_fraction", q.steady_climb_fraction}};
     list.push_back(o);
   }
   j["aircraft"] = list;
@@ -77,7 +82,8 @@ void print_summary(std::ostream& out, const RunInfo& info, const SimResult& r) {
       << info.backend << ", L=" << info.particles << ", J_max=" << info.iterations << ", seed " << info.seed << ")\n";
   out << std::left << std::setw(10) << "id" << std::setw(6) << "type" << std::setw(10) << "role" << std::setw(10)
       << "outcome" << std::right << std::setw(8) << "entry" << std::setw(10) << "time_s" << std::setw(10) << "fuel_kg"
-      << std::setw(12) << "min_sep_nm" << std::setw(8) << "losses" << std::setw(10) << "brg_err" << "\n";
+      << std::setw(12) << "min_sep_nm" << std::setw(8) << "losses" << std::setw(10) << "brg_err" << std::setw(9)
+      << "turn_deg" << std::setw(8) << "rev_m" << std::setw(8) << "steady" << "\n";
   out << std::fixed;
   for (const AircraftResult& a : r.aircraft) {
     out << std::left << std::setw(10) << a.id << std::setw(6) << a.type << std::setw(10)
@@ -89,6 +95,9 @@ void print_summary(std::ostream& out, const RunInfo& info, const SimResult& r) {
     out << std::setw(8) << a.separation_losses << std::setw(10);
     if (a.role == Role::Departure && a.outcome == Outcome::Exited) out << std::setprecision(1) << a.final_bearing_error_deg;
     else out << "-";
+    const FlightQuality q = flight_quality(a.role, rows_of(r.trajectory, a.id));
+    out << std::setw(9) << std::setprecision(0) << q.total_turn_deg << std::setw(8) << q.height_reversal_m << std::setw(7)
+        << std::setprecision(0) << 100.0 * q.steady_climb_fraction << "%";
     if (!a.failure.empty()) out << "  (" << a.failure << ")";
     if (a.release_delay_steps > 0) out << "  (held " << a.release_delay_steps << " steps for traffic)";
     out << "\n";

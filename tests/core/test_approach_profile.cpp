@@ -1,0 +1,82 @@
+// The reference approach profile (costs/approach_profile.hpp): the glide path inside the
+// gate, a level deceleration segment long enough for the type's drag, the glide path
+// beyond; its time to the gate in closed form against a numerical integral; the progress
+// term; and the smoothness term.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/costs/approach_profile.hpp"
+#include "core/costs/smoothness.hpp"
+#include "core/performance.hpp"
+#include "core/smc_problem.hpp"
+
+namespace tma {
+namespace {
+
+ApproachProfile a320_profile(real tas_mps) {
+  ModelSettings m;
+  AircraftState now;
+  now.z_m = 1500;
+  now.tas_mps = tas_mps;
+  now.mass_kg = 62500;
+  return approach_profile_for(a320_performance(), m, now);
+}
+
+TEST(ApproachProfile, GlideLevelGlide) {
+  const ApproachProfile p = a320_profile(128.6f);
+  EXPECT_NEAR(p.gate_z_m, std::tan(3.0f * kDegToRad) * 10000.0f, 0.5f);
+  EXPECT_NEAR(profile_height_m(p, 5000), std::tan(3.0f * kDegToRad) * 5000.0f, 0.5f);
+  EXPECT_NEAR(profile_height_m(p, p.gate_m + 0.5f * p.decel_m), p.gate_z_m, 1e-3f);
+  EXPECT_NEAR(profile_height_m(p, p.gate_m + p.decel_m + 10000), p.gate_z_m + p.glide_tan * 10000, 0.5f);
+  EXPECT_NEAR(profile_tas_mps(p, p.gate_m + p.decel_m + 1000), 128.6f, 1e-3f);
+  EXPECT_NEAR(profile_tas_mps(p, 3000), p.gate_tas_mps, 1e-3f);
+}
+
+TEST(ApproachProfile, TheLevelSegmentIsWhatTheDragNeeds) {
+  // An A320 at idle, level, slows from 250 kt to 85 m/s in some kilometres: more than a
+  // standard 3 deg descent gives it, less than the TMA.
+  const ApproachProfile p = a320_profile(128.6f);
+  EXPECT_GT(p.decel_m, 3000.0f);
+  EXPECT_LT(p.decel_m, 25000.0f);
+  // Slower now: a shorter segment; at the gate speed already: none.
+  EXPECT_LT(a320_profile(110.0f).decel_m, p.decel_m);
+  EXPECT_EQ(a320_profile(80.0f).decel_m, 0.0f);
+}
+
+TEST(ApproachProfile, TimeToGateMatchesTheIntegralOfTheSpeed) {
+  const ApproachProfile p = a320_profile(128.6f);
+  for (real s : {5000.0f, 12000.0f, p.gate_m + p.decel_m, 30000.0f}) {
+    double t = 0;
+    constexpr double kDs = 1.0;
+    for (double u = p.gate_m; u < s; u += kDs) t += kDs / profile_tas_mps(p, static_cast<real>(u + 0.5 * kDs));
+    EXPECT_NEAR(profile_time_to_gate_s(p, s), t, 0.2 + 1e-3 * t) << s;
+  }
+  // Straight in from 30 km at 250 kt and down to 85 m/s: a few minutes.
+  EXPECT_GT(profile_time_to_gate_s(p, 30000), 150.0f);
+  EXPECT_LT(profile_time_to_gate_s(p, 30000), 300.0f);
+}
+
+TEST(ApproachProfile, ProgressScoresTheProfileTimeUsed) {
+  const ApproachProfile p = a320_profile(128.6f);
+  const real s0 = 30000, h = 60;
+  EXPECT_NEAR(progress_score(p, s0, s0 - 60 * 128.6f, h), 1.0f, 1e-3f);  // flown at the profile speed
+  EXPECT_NEAR(progress_score(p, s0, s0 - 30 * 128.6f, h), 0.5f, 1e-3f);
+  EXPECT_EQ(progress_score(p, s0, s0 + 1000, h), 0.0f);                  // turned away
+  EXPECT_EQ(progress_score(p, s0, -1.0f, h), 1.0f);                       // landed
+}
+
+TEST(Smoothness, ScoresTheChangeAgainstItsScales) {
+  const SmoothnessScales s;
+  const Control a{0.5f, 0.0f, 0.0f};
+  EXPECT_EQ(control_change_score(s, a, a), 1.0f);
+  Control b = a;
+  b.climb_rad = s.climb_rad;  // one whole scale in one of three: 1 - 1/3
+  EXPECT_NEAR(control_change_score(s, a, b), 2.0f / 3.0f, 1e-6f);
+  b.bank_rad = s.bank_rad;
+  b.throttle = 0.5f + s.throttle;
+  EXPECT_EQ(control_change_score(s, a, b), 0.0f);
+}
+
+} // namespace
+} // namespace tma
