@@ -1,0 +1,47 @@
+#include "streamlines.hpp"
+
+#include <cmath>
+
+#include "core/flow_field.hpp"
+
+namespace tma::plot {
+
+namespace {
+
+Point heading_step(const RunwayFrame& f, real max_radius_m, Point at, double length_m) {
+  const double chi = flow_heading(f, max_radius_m, static_cast<real>(at.x), static_cast<real>(at.y));
+  return {at.x + length_m * std::cos(chi), at.y + length_m * std::sin(chi)};
+}
+
+}  // namespace
+
+std::vector<std::vector<Point>> flow_streamlines(const RunwayFrame& f, real max_radius_m, real tma_radius_m,
+                                                 const StreamlineSettings& s) {
+  std::vector<std::vector<Point>> lines;
+  const double ds = s.step_m;
+  const double tma = tma_radius_m;
+  const double limit_m = 3.0 * 2.0 * kPi * tma;
+  const Point threshold{f.threshold_x_m, f.threshold_y_m};
+  for (double b = 0.0; b < 360.0 - 1e-9; b += s.spacing_deg) {
+    const double theta = (90.0 - b) * kDegToRad;  // compass bearing to position angle
+    Point p{tma * std::cos(theta), tma * std::sin(theta)};
+    std::vector<Point> line{p};
+    for (double flown = 0; flown < limit_m; flown += ds) {
+      if (std::hypot(p.x - threshold.x, p.y - threshold.y) < ds) {
+        line.push_back(threshold);
+        break;
+      }
+      const Point mid = heading_step(f, max_radius_m, p, 0.5 * ds);
+      const double chi = flow_heading(f, max_radius_m, static_cast<real>(mid.x), static_cast<real>(mid.y));
+      p = {p.x + ds * std::cos(chi), p.y + ds * std::sin(chi)};
+      // Pure SPEC E4 leads out of the TMA behind the runway; the bounded field's limit
+      // circles may pass just outside it, so only a line well outside stops.
+      if (std::hypot(p.x, p.y) > tma * 1.1) break;
+      line.push_back(p);
+    }
+    if (line.size() >= 3) lines.push_back(std::move(line));
+  }
+  return lines;
+}
+
+} // namespace tma::plot

@@ -1,0 +1,23 @@
+#pragma once
+/// @file streamlines.hpp
+/// @brief Field lines of the arrival guidance, integrated through the core's own flow-field
+/// function (core/flow_field.hpp), so the picture shows whatever guidance the model flies.
+#include <vector>
+
+#include "core/runway_frame.hpp"
+#include "plot_geometry.hpp"
+
+namespace tma::plot {
+
+struct StreamlineSettings {
+  double spacing_deg = 10.0;  ///< seeds on the TMA boundary, this far apart in bearing
+  double step_m = 200.0;      ///< integration step along the line
+};
+
+/// One field line per seed on the TMA boundary (local frame, metres), followed with the
+/// midpoint rule along tma::flow_heading until it reaches the threshold, is 10 % outside the
+/// TMA or has flown three times round it. Lines shorter than three points are dropped.
+std::vector<std::vector<Point>> flow_streamlines(const RunwayFrame& runway, real flow_max_radius_m,
+                                                 real tma_radius_m, const StreamlineSettings& settings);
+
+} // namespace tma::plot
