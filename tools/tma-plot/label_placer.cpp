@@ -50,4 +50,22 @@ Box LabelPlacer::place(Point anchor, double w, double h, Point towards, double m
   return best;
 }
 
+Box LabelPlacer::place_best(const std::vector<Box>& candidates) {
+  Box best = candidates.front();
+  int best_points = std::numeric_limits<int>::max();
+  for (const Box& b : candidates) {
+    if (!b.inside(area_)) continue;
+    bool clear = true;
+    for (const Box& t : taken_) clear = clear && !b.overlaps(t);
+    if (!clear) continue;
+    const int n = covered_points(b.grown(1));
+    if (n < best_points) {
+      best_points = n;
+      best = b;
+    }
+  }
+  taken_.push_back(best.grown(2));
+  return best;
+}
+
 } // namespace tma::plot

@@ -23,6 +23,11 @@ class LabelPlacer {
   /// away; past that it overlaps rather than drifts.
   Box place(Point anchor, double w, double h, Point towards, double max_offset);
 
+  /// Of `candidates` (in order of preference), the first of those inside the area and clear
+  /// of every reserved box that covers the fewest points; reserves it. The first candidate
+  /// when none is clear.
+  Box place_best(const std::vector<Box>& candidates);
+
  private:
   int covered_points(const Box& b) const;
 

@@ -15,7 +15,7 @@ Marker end_marker(Outcome outcome) {
 
 const char* marker_label(Marker marker) {
   switch (marker) {
-    case Marker::Start: return "entry";
+    case Marker::Start: return "start";
     case Marker::Minute: return "position every minute";
     case Marker::Landed: return "landed (entered the landing envelope)";
     case Marker::Exited: return "exited the TMA";

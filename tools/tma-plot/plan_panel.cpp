@@ -74,22 +74,23 @@ void draw_plan_panel(cairo_t* cr, const PlotInput& in, const Box& panel, double 
   auto marker = [&](Marker m, Rgb c) {
     return [=](double x0, double y, double x1) { draw_marker(cr, m, (x0 + x1) / 2, y, 5.0 * u, c); };
   };
-  bool any_departure = false, any_infeasible = false;
+  bool any_arrival = false, any_departure = false, any_infeasible = false;
   std::set<Outcome> outcomes;
   for (const Track& t : in.tracks) {
+    any_arrival = any_arrival || t.role == Role::Arrival;
     any_departure = any_departure || t.role == Role::Departure;
     outcomes.insert(t.outcome);
     for (const TrajectoryRow& r : t.rows) any_infeasible = any_infeasible || r.infeasible_plan;
   }
 
   w.heading("Legend");
-  w.item("arrival track", stroke_line(colour::kArrival, 2.4, 0));
-  w.item("departure track", stroke_line(colour::kDeparture, 2.4, 0));
+  if (any_arrival) w.item("arrival track", stroke_line(colour::kArrival, 2.4, 0));
+  if (any_departure) w.item("departure track", stroke_line(colour::kDeparture, 2.4, 0));
   w.item(marker_label(Marker::Minute) + std::string(" (run time)"), [&](double x0, double y, double x1) {
-    draw_marker(cr, Marker::Minute, x0 + (x1 - x0) / 3, y, 3.4 * u, colour::kArrival);
-    draw_marker(cr, Marker::Minute, x0 + 2 * (x1 - x0) / 3, y, 3.4 * u, colour::kDeparture);
+    if (any_arrival) draw_marker(cr, Marker::Minute, x0 + (x1 - x0) / 3, y, 3.4 * u, colour::kArrival);
+    if (any_departure) draw_marker(cr, Marker::Minute, x0 + 2 * (x1 - x0) / 3, y, 3.4 * u, colour::kDeparture);
   });
-  w.item("entry, labelled with the id", marker(Marker::Start, colour::kInk));
+  w.item("start, labelled with the id", marker(Marker::Start, colour::kInk));
   for (const Outcome o : {Outcome::Landed, Outcome::Exited, Outcome::Flying, Outcome::NotEntered, Outcome::Failed}) {
     if (outcomes.count(o) != 0 && o != Outcome::NotEntered) w.item(marker_label(end_marker(o)), marker(end_marker(o), colour::kInk));
   }

@@ -173,8 +173,26 @@ void draw_tma_boundary(cairo_t* cr, const PlotInput& in, const PlanLayout& L) {
   set_colour(cr, colour::kTma);
   cairo_set_line_width(cr, 2.0 * L.ui);
   stroke_dashed(cr, 10 * L.ui, 5 * L.ui);
-  draw_text(cr, c.x, c.y - r - 6 * L.ui, "TMA boundary, " + fixed(in.airport.tma_radius_m / 1000.0, 0) + " km",
-            {12.5 * L.ui, false, colour::kTma, 2.5 * L.ui}, Align::Centre, VAlign::Bottom);
+}
+
+/// The boundary's name just outside the circle, at the bearing (every 15 deg, the top first)
+/// where the fewest tracks pass.
+void draw_tma_label(cairo_t* cr, const PlotInput& in, const PlanLayout& L, LabelPlacer& placer) {
+  const std::string text = "TMA boundary, " + fixed(in.airport.tma_radius_m / 1000.0, 0) + " km";
+  const TextStyle style{12.5 * L.ui, false, colour::kTma, 2.5 * L.ui};
+  const TextSize sz = measure_text(cr, text, style);
+  const Point c = L.to_px(0, 0);
+  const double r = in.airport.tma_radius_m * L.px_per_m + 5 * L.ui;
+  std::vector<Box> candidates;
+  for (int k = 0; k < 24; ++k) {
+    const double b = kTwoPi * k / 24;  // compass bearing
+    const double dx = std::sin(b), dy = -std::cos(b);
+    const double reach = std::fabs(dx) * sz.width / 2 + std::fabs(dy) * sz.height / 2;
+    const Point m{c.x + dx * (r + reach), c.y + dy * (r + reach)};
+    candidates.push_back({m.x - sz.width / 2, m.y - sz.height / 2, m.x + sz.width / 2, m.y + sz.height / 2});
+  }
+  const Box at = placer.place_best(candidates);
+  draw_text(cr, at.x0, at.y0, text, style, Align::Left, VAlign::Top);
 }
 
 /// Where each departure should leave: an arrowhead on the boundary at its desired bearing,
@@ -369,7 +387,8 @@ void draw_labels(cairo_t* cr, const PlotInput& in, const PlanLayout& L, const st
     placer.avoid_points(densify({e.threshold, e.far_end}, 2 * u));
   }
 
-  // Runway names first, beside the threshold.
+  draw_tma_label(cr, in, L, placer);
+  // Runway names next, beside the threshold.
   const TextStyle rwy{13 * u, true, colour::kRunway, 2.5 * u};
   for (const Runway& r : in.airport.runways) {
     const RunwayEnds e = runway_ends(r, L);
@@ -396,7 +415,7 @@ void draw_labels(cairo_t* cr, const PlotInput& in, const PlanLayout& L, const st
     const bool far_out = d > 0.5 * in.airport.tma_radius_m * L.px_per_m;
     const Point towards = far_out ? Point{dx / d, dy / d} : Point{0, 0};
     const Box b = placer.place(g.anchor, w, h, towards, 90 * u);
-    const Point near{std::clamp(g.anchor.x, b.x0, b.x1), std::clamp(g.anchor.y, b.y0, b.y1)};
+    const Point near = b.nearest(g.anchor);
     if (std::hypot(near.x - g.anchor.x, near.y - g.anchor.y) > 9 * u) {  // a leader line
       cairo_move_to(cr, g.anchor.x, g.anchor.y);
       cairo_line_to(cr, near.x, near.y);
@@ -453,11 +472,7 @@ void draw_plan(cairo_t* cr, const PlotInput& in, const PlanLayout& L) {
   draw_tracks(cr, in, L);
   const Box north = draw_north_arrow(cr, L);
   const Box scale = draw_scale_bar(cr, L);
-  const double u = L.ui;
-  const Point c = L.to_px(0, 0);
-  const double r = in.airport.tma_radius_m * L.px_per_m;
-  const Box boundary_label{c.x - 120 * u, c.y - r - 26 * u, c.x + 120 * u, c.y - r};
-  draw_labels(cr, in, L, {north, scale, boundary_label});
+  draw_labels(cr, in, L, {north, scale});
   cairo_restore(cr);
   draw_axes(cr, L, tick_m);
   draw_plan_panel(cr, in, L.panel_px, L.ui);

@@ -16,6 +16,8 @@ struct Box {
   bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
   bool inside(const Box& o) const { return x0 >= o.x0 && x1 <= o.x1 && y0 >= o.y0 && y1 <= o.y1; }
   Box grown(double m) const { return {x0 - m, y0 - m, x1 + m, y1 + m}; }
+  /// The point of the box nearest to p (p itself when inside).
+  Point nearest(Point p) const { return {p.x < x0 ? x0 : (p.x > x1 ? x1 : p.x), p.y < y0 ? y0 : (p.y > y1 ? y1 : p.y)}; }
 };
 
 } // namespace tma::plot

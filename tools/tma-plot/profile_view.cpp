@@ -25,8 +25,12 @@ struct Reference {
   std::string label;
 };
 
-void draw_panel(cairo_t* cr, const ProfileLayout& L, const ProfilePanel& p, const std::string& y_title,
-                bool time_labels, const std::vector<Reference>& refs) {
+/// Draws a panel's frame, grid, ticks and limit lines; returns the boxes of the limit lines'
+/// labels, for the aircraft labels to keep clear of. A limit's label goes at the end of its
+/// line (right or left) that fewer of the `curves`' points come near.
+std::vector<Box> draw_panel(cairo_t* cr, const ProfileLayout& L, const ProfilePanel& p, const std::string& y_title,
+                            bool time_labels, const std::vector<Reference>& refs, const std::vector<Point>& curves) {
+  std::vector<Box> taken;
   const double u = L.ui;
   const Box& b = p.px;
   cairo_rectangle(cr, b.x0, b.y0, b.width(), b.height());
@@ -51,8 +55,17 @@ void draw_panel(cairo_t* cr, const ProfileLayout& L, const ProfilePanel& p, cons
     set_colour(cr, colour::kReference);
     cairo_set_line_width(cr, 1.3 * u);
     stroke_dashed(cr, 7 * u, 4 * u);
-    draw_text(cr, b.x1 - 6 * u, p.y(r.value) - 3 * u, r.label, {12 * u, false, colour::kMutedInk, 2.5 * u},
-              Align::Right, VAlign::Bottom);
+    const TextStyle style{12 * u, false, colour::kMutedInk, 2.5 * u};
+    const TextSize sz = measure_text(cr, r.label, style);
+    const double y = p.y(r.value) - 3 * u;
+    const Box right{b.x1 - 6 * u - sz.width, y - sz.height, b.x1 - 6 * u, y};
+    const Box left{b.x0 + 6 * u, y - sz.height, b.x0 + 6 * u + sz.width, y};
+    auto near = [&](const Box& box) {
+      return std::count_if(curves.begin(), curves.end(), [&](const Point& q) { return box.grown(3 * u).contains(q); });
+    };
+    const Box at = near(left) < near(right) ? left : right;
+    draw_text(cr, at.x0, at.y0, r.label, style, Align::Left, VAlign::Top);
+    taken.push_back(at);
   }
   set_colour(cr, colour::kInk);
   cairo_set_line_width(cr, 1.2 * u);
@@ -72,11 +85,26 @@ void draw_panel(cairo_t* cr, const ProfileLayout& L, const ProfilePanel& p, cons
     if (time_labels) draw_text(cr, L.x(t * 60), b.y1 + 9 * u, tick_label(t, L.t_step_min), tick, Align::Centre, VAlign::Top);
   }
   draw_vertical_text(cr, b.x0 - 68 * u, (b.y0 + b.y1) / 2, y_title, {14 * u, false, colour::kInk, 0});
+  return taken;
+}
+
+/// Every curve's pixels in a panel, densely.
+template <typename Value>
+std::vector<Point> curve_points(const PlotInput& in, const ProfileLayout& L, const ProfilePanel& p, Value value) {
+  std::vector<Point> all;
+  for (const Track& t : in.tracks) {
+    std::vector<Point> px;
+    for (const TrajectoryRow& r : t.rows) px.push_back({L.x(r.time_s), p.y(value(r))});
+    const std::vector<Point> dense = densify(px, 3 * L.ui);
+    all.insert(all.end(), dense.begin(), dense.end());
+  }
+  return all;
 }
 
 /// Each aircraft's curve in one panel; `value` maps a row to the panel's unit.
 template <typename Value>
-void draw_curves(cairo_t* cr, const PlotInput& in, const ProfileLayout& L, const ProfilePanel& p, Value value) {
+void draw_curves(cairo_t* cr, const PlotInput& in, const ProfileLayout& L, const ProfilePanel& p,
+                 const std::vector<Point>& curves, const std::vector<Box>& keep_clear, Value value) {
   const double u = L.ui;
   cairo_save(cr);
   cairo_rectangle(cr, p.px.x0, p.px.y0, p.px.width(), p.px.height());
@@ -102,16 +130,22 @@ void draw_curves(cairo_t* cr, const PlotInput& in, const ProfileLayout& L, const
   }
 
   LabelPlacer placer(p.px.grown(-3 * u));
-  for (const Track& t : in.tracks) {
-    std::vector<Point> px;
-    for (const TrajectoryRow& r : t.rows) px.push_back({L.x(r.time_s), p.y(value(r))});
-    placer.avoid_points(densify(px, 3 * u));
-  }
+  for (const Box& b : keep_clear) placer.forbid(b);
+  placer.avoid_points(curves);
   for (const Track& t : in.tracks) {
     const TextStyle style{11.5 * u, true, role_colour(t.role), 2.4 * u};
     const TextSize sz = measure_text(cr, t.id, style);
     const TrajectoryRow& b = t.rows.back();
-    const Box box = placer.place({L.x(b.time_s), p.y(value(b))}, sz.width, sz.height, {1, 0}, 60 * u);
+    const Point end{L.x(b.time_s), p.y(value(b))};
+    const Box box = placer.place(end, sz.width, sz.height, {1, 0}, 60 * u);
+    const Point near = box.nearest(end);
+    if (std::hypot(near.x - end.x, near.y - end.y) > 8 * u) {  // a leader line
+      cairo_move_to(cr, end.x, end.y);
+      cairo_line_to(cr, near.x, near.y);
+      set_colour(cr, role_colour(t.role), 0.7);
+      cairo_set_line_width(cr, 1.0 * u);
+      cairo_stroke(cr);
+    }
     draw_text(cr, box.x0, box.y0, t.id, style, Align::Left, VAlign::Top);
   }
 }
@@ -125,9 +159,13 @@ void draw_legend(cairo_t* cr, const PlotInput& in, const ProfileLayout& L, doubl
     bool line;
     Marker marker;
   };
-  std::vector<Item> items = {{"arrival", colour::kArrival, true, Marker::Start},
-                             {"departure", colour::kDeparture, true, Marker::Start},
-                             {marker_label(Marker::Start), colour::kInk, false, Marker::Start}};
+  std::vector<Item> items;
+  for (const Role role : {Role::Arrival, Role::Departure}) {
+    if (std::any_of(in.tracks.begin(), in.tracks.end(), [&](const Track& t) { return t.role == role; })) {
+      items.push_back({role == Role::Arrival ? "arrival" : "departure", role_colour(role), true, Marker::Start});
+    }
+  }
+  items.push_back({marker_label(Marker::Start), colour::kInk, false, Marker::Start});
   for (const Outcome o : {Outcome::Landed, Outcome::Exited, Outcome::Flying, Outcome::Failed}) {
     const bool any = std::any_of(in.tracks.begin(), in.tracks.end(), [&](const Track& t) { return t.outcome == o; });
     if (any) items.push_back({outcome_name(o), colour::kInk, false, end_marker(o)});
@@ -219,10 +257,15 @@ void draw_profile(cairo_t* cr, const PlotInput& in, const ProfileLayout& L) {
     speed_refs.push_back({kt(lim.low_altitude_tas_max_mps), fixed(kt(lim.low_altitude_tas_max_mps), 0) + " kt below " +
                                                                 grouped(ft(lim.low_altitude_ceiling_m)) + " ft"});
   }
-  draw_panel(cr, L, L.height, "height above the field (ft)", false, height_refs);
-  draw_panel(cr, L, L.speed, "true airspeed (kt)", true, speed_refs);
-  draw_curves(cr, in, L, L.height, [](const TrajectoryRow& row) { return ft(row.state.z_m); });
-  draw_curves(cr, in, L, L.speed, [](const TrajectoryRow& row) { return kt(row.state.tas_mps); });
+  auto height = [](const TrajectoryRow& row) { return ft(row.state.z_m); };
+  auto speed = [](const TrajectoryRow& row) { return kt(row.state.tas_mps); };
+  const std::vector<Point> height_px = curve_points(in, L, L.height, height);
+  const std::vector<Point> speed_px = curve_points(in, L, L.speed, speed);
+  const std::vector<Box> height_taken =
+      draw_panel(cr, L, L.height, "height above the field (ft)", false, height_refs, height_px);
+  const std::vector<Box> speed_taken = draw_panel(cr, L, L.speed, "true airspeed (kt)", true, speed_refs, speed_px);
+  draw_curves(cr, in, L, L.height, height_px, height_taken, height);
+  draw_curves(cr, in, L, L.speed, speed_px, speed_taken, speed);
   draw_text(cr, (L.speed.px.x0 + L.speed.px.x1) / 2, L.speed.px.y1 + 34 * u,
             in.independent ? "time since the aircraft's entry (min)" : "run time (min)", {14 * u, false, colour::kInk, 0},
             Align::Centre, VAlign::Top);
