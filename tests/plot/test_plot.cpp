@@ -296,7 +296,9 @@ TEST(PlotStreamlines, FollowTheCoresFlowFieldToTheThreshold) {
   const RunwayFrame f = make_runway_frame(1500.0f, 0.0f, kPi);  // the report's runway 27
   const real r_max = 15000.0f, tma = 30000.0f;
   const plot::StreamlineSettings s;
-  const auto lines = plot::flow_streamlines(f, r_max, tma, s);
+  const plot::Streamlines result = plot::flow_streamlines(f, r_max, tma, s);
+  const auto& lines = result.lines;
+  EXPECT_TRUE(result.non_finite.empty());
   EXPECT_EQ(lines.size(), 36u);  // every seed reaches the runway with the bounded field
   for (const auto& line : lines) {
     EXPECT_NEAR(line.back().x, 1500.0, 1e-6);

@@ -10,7 +10,6 @@
 #include "markers.hpp"
 #include "plan_panel.hpp"
 #include "plot_text.hpp"
-#include "streamlines.hpp"
 #include "track_geometry.hpp"
 
 namespace tma::plot {
@@ -84,8 +83,7 @@ void arrowhead(cairo_t* cr, Point at, Point dir, double size) {
 }
 
 void draw_streamlines(cairo_t* cr, const PlotInput& in, const PlanLayout& L) {
-  const RunwayFrame f = in.airport.runway(in.airport.arrival_runway).frame();
-  const auto lines = flow_streamlines(f, in.model.flow.max_radius_m, in.airport.tma_radius_m, StreamlineSettings{});
+  const auto& lines = in.flow.lines;
   cairo_save(cr);
   clip_to_tma(cr, in, L);
   set_colour(cr, colour::kFlow);

@@ -7,6 +7,7 @@
 #include "adapters/config/scenario_config.hpp"
 #include "adapters/config/solver_config.hpp"
 #include "adapters/performance/performance_catalog.hpp"
+#include "plot_text.hpp"
 
 namespace tma::plot {
 
@@ -68,16 +69,24 @@ PlotInput load_plot_input(const PlotInputPaths& paths) {
   in.results = output::read_results_json(results);
   in.tracks = make_tracks(output::read_trajectory_csv(trajectory), in.results.result.aircraft, trajectory, results);
 
-  auto differs = [&](const char* what, const std::string& file_value, const std::string& config_value,
-                     const std::string& config_file) {
-    if (file_value == config_value) return;
-    in.warnings.push_back(results + " names " + what + " '" + file_value + "', " + config_file + " is '" +
-                          config_value + "': the picture uses the latter");
+  in.flow = flow_streamlines(in.airport.runway(in.airport.arrival_runway).frame(), in.model.flow.max_radius_m,
+                             in.airport.tma_radius_m, StreamlineSettings{});
+  for (const Point& p : in.flow.non_finite) {
+    in.warnings.push_back("the flow field's heading is not a number at x " + fixed(p.x, 1) + " m, y " +
+                          fixed(p.y, 1) + " m (core/flow_field.hpp); a field line stops there");
+  }
+  // A run drawn with other configs than it flew: say so, and which the picture uses.
+  auto differs = [&](const char* what, const std::string& run_value, const std::string& config_value,
+                     const std::string& config_file, const char* hint) {
+    if (run_value == config_value) return;
+    in.warnings.push_back(results + " names " + what + " '" + run_value + "' but " + config_file + " is '" +
+                          config_value + "'; the picture uses the latter" + hint);
   };
-  differs("the scenario", in.results.info.scenario, in.scenario_name, paths.scenario);
-  differs("the airport", in.results.info.airport, in.airport.name, sc.airport_path);
+  differs("the scenario", in.results.info.scenario, in.scenario_name, paths.scenario, "");
+  differs("the airport", in.results.info.airport, in.airport.name, sc.airport_path, "");
   differs("the solver profile", in.results.info.solver, in.solver_name,
-          solver_path.empty() ? std::string("the default profile") : solver_path + " (pass tma-sim's --solver)");
+          solver_path.empty() ? std::string("the default profile") : solver_path,
+          " (pass the --solver the run was given)");
   return in;
 }
 

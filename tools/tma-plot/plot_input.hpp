@@ -9,6 +9,7 @@
 #include "core/airport.hpp"
 #include "core/model_settings.hpp"
 #include "core/scenario.hpp"
+#include "streamlines.hpp"
 
 namespace tma::plot {
 
@@ -40,6 +41,7 @@ struct PlotInput {
   std::vector<ScenarioAircraft> aircraft;  ///< as the scenario has them (exit bearings)
   output::RunResults results;
   std::vector<Track> tracks;   ///< in the order of their first row
+  Streamlines flow;            ///< the arrival flow field's lines (the core's field, this model)
   std::vector<std::string> warnings;  ///< the files and the configs disagree (other names)
 };
 

@@ -8,16 +8,14 @@ namespace tma::plot {
 
 namespace {
 
-Point heading_step(const RunwayFrame& f, real max_radius_m, Point at, double length_m) {
-  const double chi = flow_heading(f, max_radius_m, static_cast<real>(at.x), static_cast<real>(at.y));
-  return {at.x + length_m * std::cos(chi), at.y + length_m * std::sin(chi)};
+double heading_at(const RunwayFrame& f, real max_radius_m, Point at) {
+  return flow_heading(f, max_radius_m, static_cast<real>(at.x), static_cast<real>(at.y));
 }
 
 }  // namespace
 
-std::vector<std::vector<Point>> flow_streamlines(const RunwayFrame& f, real max_radius_m, real tma_radius_m,
-                                                 const StreamlineSettings& s) {
-  std::vector<std::vector<Point>> lines;
+Streamlines flow_streamlines(const RunwayFrame& f, real max_radius_m, real tma_radius_m, const StreamlineSettings& s) {
+  Streamlines out;
   const double ds = s.step_m;
   const double tma = tma_radius_m;
   const double limit_m = 3.0 * 2.0 * kPi * tma;
@@ -31,17 +29,22 @@ std::vector<std::vector<Point>> flow_streamlines(const RunwayFrame& f, real max_
         line.push_back(threshold);
         break;
       }
-      const Point mid = heading_step(f, max_radius_m, p, 0.5 * ds);
-      const double chi = flow_heading(f, max_radius_m, static_cast<real>(mid.x), static_cast<real>(mid.y));
+      const double chi0 = heading_at(f, max_radius_m, p);
+      const Point mid{p.x + 0.5 * ds * std::cos(chi0), p.y + 0.5 * ds * std::sin(chi0)};
+      const double chi = heading_at(f, max_radius_m, mid);
+      if (!std::isfinite(chi0) || !std::isfinite(chi)) {
+        out.non_finite.push_back(std::isfinite(chi0) ? mid : p);
+        break;
+      }
       p = {p.x + ds * std::cos(chi), p.y + ds * std::sin(chi)};
       // Pure SPEC E4 leads out of the TMA behind the runway; the bounded field's limit
       // circles may pass just outside it, so only a line well outside stops.
       if (std::hypot(p.x, p.y) > tma * 1.1) break;
       line.push_back(p);
     }
-    if (line.size() >= 3) lines.push_back(std::move(line));
+    if (line.size() >= 3) out.lines.push_back(std::move(line));
   }
-  return lines;
+  return out;
 }
 
 } // namespace tma::plot

@@ -14,10 +14,17 @@ struct StreamlineSettings {
   double step_m = 200.0;      ///< integration step along the line
 };
 
-/// One field line per seed on the TMA boundary (local frame, metres), followed with the
-/// midpoint rule along tma::flow_heading until it reaches the threshold, is 10 % outside the
-/// TMA or has flown three times round it. Lines shorter than three points are dropped.
-std::vector<std::vector<Point>> flow_streamlines(const RunwayFrame& runway, real flow_max_radius_m,
-                                                 real tma_radius_m, const StreamlineSettings& settings);
+struct Streamlines {
+  std::vector<std::vector<Point>> lines;  ///< local frame, metres
+  /// Where the field's heading was not a number: each such line stops there (a fault of
+  /// the field, reported rather than drawn across the map).
+  std::vector<Point> non_finite;
+};
+
+/// One field line per seed on the TMA boundary, followed with the midpoint rule along
+/// tma::flow_heading until it reaches the threshold, is 10 % outside the TMA or has flown
+/// three times round it. Lines shorter than three points are dropped.
+Streamlines flow_streamlines(const RunwayFrame& runway, real flow_max_radius_m, real tma_radius_m,
+                             const StreamlineSettings& settings);
 
 } // namespace tma::plot
