@@ -292,6 +292,16 @@ TEST_F(PlotTest, AnAircraftMissingFromTheResultsIsAnError) {
   EXPECT_NE(err_.str().find("XYZ9"), std::string::npos) << err_.str();
 }
 
+TEST_F(PlotTest, ConfigsOtherThanTheRunsAreNamedInAWarning) {
+  plot::PlotInputPaths paths = options().input;
+  EXPECT_TRUE(plot::load_plot_input(paths).warnings.empty());
+  paths.solver = std::string(TMA_SOURCE_DIR) + "/config/solver/test.yaml";  // the run used the defaults
+  const std::vector<std::string> w = plot::load_plot_input(paths).warnings;
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("'default'"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("'test'"), std::string::npos) << w[0];
+}
+
 TEST(PlotStreamlines, FollowTheCoresFlowFieldToTheThreshold) {
   const RunwayFrame f = make_runway_frame(1500.0f, 0.0f, kPi);  // the report's runway 27
   const real r_max = 15000.0f, tma = 30000.0f;

@@ -7,7 +7,9 @@ add_library(tma_plot_render STATIC
   canvas.cpp
   label_placer.cpp
   markers.cpp
+  plan_labels.cpp
   plan_panel.cpp
+  plan_shapes.cpp
   plan_view.cpp
   plot_input.cpp
   plot_run.cpp
