@@ -5,6 +5,7 @@ add_library(tma_core STATIC
   cpu_backend.cpp
   entry_states.cpp
   flight_quality.cpp
+  reference_flight.cpp
   mpc_controller.cpp
   performance.cpp
   plant.cpp

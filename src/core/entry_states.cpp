@@ -31,7 +31,10 @@ AircraftState arrival_entry_state(const Airport& airport, const ModelSettings& m
   // stretch it (issue 15; SPEC "Plans a pilot could fly" allows the change).
   const real start = model.profile.enabled ? profile_height_m(approach_profile_for(perf, model, s), s_to_go)
                                            : std::tan(model.landing.glide_rad) * s_to_go;
-  s.z_m = std::clamp(start, 1000.0f, 4000.0f);
+  // SPEC clips to 1,000-4,000 m; the profile needs no floor (it never falls below the
+  // gate height outside the gate), and the floor would start a straight-in arrival above
+  // it (658 m at 28.5 km for an A320 at 250 kt in the report's TMA).
+  s.z_m = std::clamp(start, model.profile.enabled ? 0.0f : 1000.0f, 4000.0f);
   s.chi_rad = flow_heading(f, model.flow, s.x_m, s.y_m);
   return s;
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "aircraft_state.hpp"
+#include "reference_flight.hpp"
 
 namespace tma {
 
@@ -32,6 +33,7 @@ struct AircraftResult {
   int separation_losses = 0;      ///< plant steps with a loss involving this aircraft
   int envelope_violations = 0;    ///< plant steps outside the unary envelope
   double final_bearing_error_deg = 0;  ///< departures: at exit, vs desired bearing
+  ReferenceFlight reference;           ///< the same entry flown ideally (reference_flight.hpp)
 };
 
 /// One row of the trajectory log.

@@ -38,12 +38,26 @@ real idle_level_decel_distance_m(const PerformanceParams& perf, const ModelSetti
 
 ApproachProfile approach_profile_for(const PerformanceParams& perf, const ModelSettings& m,
                                      const AircraftState& now) {
+  // From `now` only the mass: the profile is the type's, not the moment's.
   ApproachProfile p;
   p.gate_m = m.landing.radius_m;
   p.glide_tan = std::tan(m.landing.glide_rad);
   p.gate_z_m = p.glide_tan * p.gate_m;
   p.gate_tas_mps = m.approach_speed.gate_tas_mps;
-  p.entry_tas_mps = std::fmax(now.tas_mps, p.gate_tas_mps);
+  // The nominal entry speed, not the speed flown now: a profile drawn from the speed now
+  // runs away (faster -> a longer level segment -> a lower profile -> a steeper descent at
+  // idle -> faster; seen in the reference pilot, 138 m/s and under the floor at the gate).
+  p.entry_tas_mps = std::fmax(m.approach_speed.entry_tas_mps, p.gate_tas_mps);
+  // The idle descent angle at the entry speed, clean, halfway up a TMA: sin(gamma) =
+  // (T_idle - D) / (m g), the along-track acceleration of level idle flight over g.
+  AircraftState mid;
+  mid.z_m = 1500.0f;
+  mid.tas_mps = p.entry_tas_mps;
+  mid.mass_kg = now.mass_kg;
+  const Control idle{0.0f, 0.0f, 0.0f};
+  const real accel = step_air(perf, AeroConfig::Clean, mid, idle, control_trig(idle), 1.0f).tas_mps - mid.tas_mps;
+  const real sin_idle = std::fmin(std::fmax(-accel / 9.80665f, 0.01f), std::sin(-m.envelope.climb_min_rad));
+  p.descent_tan = std::fmin(std::tan(std::asin(sin_idle)), p.glide_tan);
   p.decel_m = m.profile.decel_margin *
               idle_level_decel_distance_m(perf, m, p.gate_z_m, p.entry_tas_mps, p.gate_tas_mps, now.mass_kg);
   return p;

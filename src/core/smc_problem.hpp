@@ -42,7 +42,8 @@ void prepare_tasks(SmcProblem& problem);
 real idle_level_decel_distance_m(const PerformanceParams& perf, const ModelSettings& m, real z_m, real from_tas_mps,
                                  real to_tas_mps, real mass_kg);
 
-/// The reference approach profile (costs/approach_profile.hpp) of an arrival flying `now`.
+/// The reference approach profile (costs/approach_profile.hpp) of an arrival of this type
+/// and `now`'s mass, from the nominal entry speed (ApproachSpeedProfile::entry_tas_mps).
 ApproachProfile approach_profile_for(const PerformanceParams& perf, const ModelSettings& m, const AircraftState& now);
 
 } // namespace tma

@@ -39,9 +39,20 @@ TEST(ApproachProfile, TheLevelSegmentIsWhatTheDragNeeds) {
   const ApproachProfile p = a320_profile(128.6f);
   EXPECT_GT(p.decel_m, 3000.0f);
   EXPECT_LT(p.decel_m, 25000.0f);
-  // Slower now: a shorter segment; at the gate speed already: none.
-  EXPECT_LT(a320_profile(110.0f).decel_m, p.decel_m);
-  EXPECT_EQ(a320_profile(80.0f).decel_m, 0.0f);
+  // From a lower speed, a shorter distance; from under the gate speed, none.
+  const ModelSettings m;
+  const real z = p.gate_z_m;
+  const real from_250kt = idle_level_decel_distance_m(a320_performance(), m, z, 128.6f, 85.0f, 62500);
+  EXPECT_NEAR(p.decel_m, m.profile.decel_margin * from_250kt, 1.0f);
+  EXPECT_LT(idle_level_decel_distance_m(a320_performance(), m, z, 110.0f, 85.0f, 62500), from_250kt);
+  EXPECT_EQ(idle_level_decel_distance_m(a320_performance(), m, z, 80.0f, 85.0f, 62500), 0.0f);
+}
+
+TEST(ApproachProfile, IsTheTypesNotTheMoments) {
+  // Drawn from the speed flown now, the profile ran away: faster, a longer level segment, a
+  // lower profile, a steeper idle descent, faster still.
+  EXPECT_EQ(a320_profile(110.0f).decel_m, a320_profile(138.0f).decel_m);
+  EXPECT_EQ(profile_height_m(a320_profile(110.0f), 25000), profile_height_m(a320_profile(138.0f), 25000));
 }
 
 TEST(ApproachProfile, TimeToGateMatchesTheIntegralOfTheSpeed) {

@@ -76,8 +76,30 @@ TEST(GpuModel, EveryModelFunctionMatchesTheCpu) {
   EXPECT_LE(envelope_mismatch, 2);
 }
 
-SmcProblem fleet(int arrivals, int departures, const WindGridSettings& grid = WindGridSettings{}) {
+/// The flyable formulation of config/solver/{cpu,test}.yaml (issue 15): intercept guidance,
+/// reference profile, progress and smoothness terms, climb limits by phase, control change
+/// limits, and a control flown now for every aircraft.
+ModelSettings flyable_model() {
+  ModelSettings m;
+  m.flow.kind = FlowKind::Intercept;
+  m.flow.join_distance_m = 14000;
+  m.flow.turn_radius_m = 3000;
+  m.profile.enabled = true;
+  m.envelope.arrival_climb_max_rad = 0;
+  m.envelope.departure_climb_min_rad = 0;
+  m.envelope.climb_change_max_rad = 1.0f * kDegToRad;
+  m.envelope.bank_change_max_rad = 10.0f * kDegToRad;
+  m.envelope.throttle_change_max = 0.3f;
+  m.arrival_weights = ArrivalWeights{0.25f, 0.25f, 0.10f, 0.15f, 0.15f, 0.10f};
+  m.departure_weights = DepartureWeights{0.35f, 0.10f, 0.25f, 0.20f, 0.10f};
+  m.scales.speed_mps = 25;
+  return m;
+}
+
+SmcProblem fleet(int arrivals, int departures, const WindGridSettings& grid = WindGridSettings{},
+                 const ModelSettings& model = ModelSettings{}) {
   SmcProblem p;
+  p.model = model;
   p.perf = {a320_performance()};
   Airport ap;
   ap.tma_radius_m = 30000;
@@ -104,6 +126,13 @@ SmcProblem fleet(int arrivals, int departures, const WindGridSettings& grid = Wi
     t.desired_bearing_rad = 1.0f + 0.7f * i;
     p.tasks.push_back(t);
   }
+  if (p.model.profile.enabled) {  // the flyable formulation: a control flown now
+    for (std::size_t i = 0; i < p.tasks.size(); ++i) {
+      AircraftTask& t = p.tasks[i];
+      t.previous_control = Control{0.3f, 0.02f * static_cast<real>(i % 5), t.role == Role::Arrival ? -0.03f : 0.05f};
+      t.has_previous = i % 4 != 3;  // and one in four without one
+    }
+  }
   prepare_tasks(p);
   return p;
 }
@@ -116,8 +145,9 @@ class GpuWeights : public ::testing::TestWithParam<std::tuple<int, int>> {};
 /// iterations: at least 99.9 % of the feasibility flags agree and every log-weight that is
 /// finite on both agrees to 1e-4 relative. `separation_fraction` gets the fraction of the
 /// first iteration's (particle, aircraft) nominal rollouts that lose separation (CPU).
-void expect_weights_match(const SmcProblem& p, double* separation_fraction) {
+void expect_weights_match(const SmcProblem& p, double* separation_fraction, bool hold_initial_controls = false) {
   SmcSettings s;
+  s.hold_initial_controls = hold_initial_controls;
   s.particles = p.n_aircraft() > 32 ? 1024 : 4096;
   s.iterations = 3;
   CpuBackend cpu(0);
@@ -206,6 +236,17 @@ TEST(GpuWeights, MatchTheCpuOnOddAndLargestWindGrids) {
     SCOPED_TRACE("grid " + std::to_string(grid.nx) + " x " + std::to_string(grid.ny) + " x " + std::to_string(grid.nz));
     double lost = 0.0;
     expect_weights_match(fleet(4, 3, grid), &lost);
+  }
+}
+
+// The flyable formulation: the new terms, the phase and change limits on the controls
+// (both backends project every particle alike) and the held initial controls.
+TEST(GpuWeights, MatchTheCpuWithTheFlyableFormulation) {
+  SKIP_WITHOUT_GPU();
+  for (bool hold : {false, true}) {
+    SCOPED_TRACE(hold ? "held initial controls" : "per-step initial controls");
+    double lost = 0.0;
+    expect_weights_match(fleet(4, 3, WindGridSettings{}, flyable_model()), &lost, hold);
   }
 }
 

@@ -306,7 +306,9 @@ TEST(PlotStreamlines, FollowTheCoresFlowFieldToTheThreshold) {
   const RunwayFrame f = make_runway_frame(1500.0f, 0.0f, kPi);  // the report's runway 27
   const real r_max = 15000.0f, tma = 30000.0f;
   const plot::StreamlineSettings s;
-  const plot::Streamlines result = plot::flow_streamlines(f, r_max, tma, s);
+  FlowFieldSettings circles;
+  circles.max_radius_m = r_max;
+  const plot::Streamlines result = plot::flow_streamlines(f, circles, tma, s);
   const auto& lines = result.lines;
   EXPECT_TRUE(result.non_finite.empty());
   EXPECT_EQ(lines.size(), 36u);  // every seed reaches the runway with the bounded field
@@ -326,4 +328,22 @@ TEST(PlotStreamlines, FollowTheCoresFlowFieldToTheThreshold) {
   // The seed due east (bearing 090) is on the approach axis: a straight line along it.
   const auto& east = lines[9];
   for (const plot::Point& p : east) EXPECT_NEAR(p.y, 0.0, 1.0);
+}
+
+TEST(PlotStreamlines, DrawTheInterceptGuidanceWhenTheProfileFliesIt) {
+  const RunwayFrame f = make_runway_frame(1500.0f, 0.0f, kPi);
+  FlowFieldSettings intercept;
+  intercept.kind = FlowKind::Intercept;
+  const plot::Streamlines result = plot::flow_streamlines(f, intercept, 30000.0f, plot::StreamlineSettings{});
+  EXPECT_TRUE(result.non_finite.empty());
+  EXPECT_EQ(result.lines.size(), 36u);
+  for (const auto& line : result.lines) {
+    EXPECT_NEAR(line.back().x, 1500.0, 1e-6);
+    EXPECT_NEAR(line.back().y, 0.0, 1e-6);
+    // Each line ends on the final approach: its last kilometres along the axis, east of
+    // the threshold (the circles arrive from the side instead).
+    const plot::Point& before = line[line.size() - 6];
+    EXPECT_GT(before.x, 1500.0 + 500.0);
+    EXPECT_LT(std::fabs(before.y), 150.0);
+  }
 }

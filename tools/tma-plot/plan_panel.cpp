@@ -155,9 +155,17 @@ void draw_plan_panel(cairo_t* cr, const PlotInput& in, const Box& panel, double 
   w.line("solver profile " + in.solver_name, true);
 
   w.heading("Guidance");
-  w.line("field lines of the arrival flow field,");
-  w.line(in.model.flow.max_radius_m > 0 ? "turn radius R_max " + fixed(in.model.flow.max_radius_m / 1000.0, 1) + " km"
-                                         : std::string("unbounded radius (pure SPEC E4)"));
+  const FlowFieldSettings& flow = in.model.flow;
+  if (flow.kind == FlowKind::Intercept) {
+    w.line("field lines of the intercept guidance,");
+    w.line("joins the axis " + fixed(flow.join_distance_m / 1000.0, 1) + " km out, turn " +
+           fixed(flow.turn_radius_m / 1000.0, 1) + " km,");
+    w.line("capture within " + deg(flow.capture_cone_rad, 0) + " of the axis");
+  } else {
+    w.line("field lines of the arrival flow field,");
+    w.line(flow.max_radius_m > 0 ? "turn radius R_max " + fixed(flow.max_radius_m / 1000.0, 1) + " km"
+                                 : std::string("unbounded radius (pure SPEC E4)"));
+  }
   w.line("from every 10\u00b0 of the boundary", true);
 }
 

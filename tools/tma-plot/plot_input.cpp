@@ -69,7 +69,7 @@ PlotInput load_plot_input(const PlotInputPaths& paths) {
   in.results = output::read_results_json(results);
   in.tracks = make_tracks(output::read_trajectory_csv(trajectory), in.results.result.aircraft, trajectory, results);
 
-  in.flow = flow_streamlines(in.airport.runway(in.airport.arrival_runway).frame(), in.model.flow.max_radius_m,
+  in.flow = flow_streamlines(in.airport.runway(in.airport.arrival_runway).frame(), in.model.flow,
                              in.airport.tma_radius_m, StreamlineSettings{});
   for (const Point& p : in.flow.non_finite) {
     in.warnings.push_back("the flow field's heading is not a number at x " + fixed(p.x, 1) + " m, y " +

@@ -8,13 +8,13 @@ namespace tma::plot {
 
 namespace {
 
-double heading_at(const RunwayFrame& f, real max_radius_m, Point at) {
-  return flow_heading(f, max_radius_m, static_cast<real>(at.x), static_cast<real>(at.y));
+double heading_at(const RunwayFrame& f, const FlowFieldSettings& field, Point at) {
+  return flow_heading(f, field, static_cast<real>(at.x), static_cast<real>(at.y));
 }
 
 }  // namespace
 
-Streamlines flow_streamlines(const RunwayFrame& f, real max_radius_m, real tma_radius_m, const StreamlineSettings& s) {
+Streamlines flow_streamlines(const RunwayFrame& f, const FlowFieldSettings& field, real tma_radius_m, const StreamlineSettings& s) {
   Streamlines out;
   const double ds = s.step_m;
   const double tma = tma_radius_m;
@@ -29,9 +29,9 @@ Streamlines flow_streamlines(const RunwayFrame& f, real max_radius_m, real tma_r
         line.push_back(threshold);
         break;
       }
-      const double chi0 = heading_at(f, max_radius_m, p);
+      const double chi0 = heading_at(f, field, p);
       const Point mid{p.x + 0.5 * ds * std::cos(chi0), p.y + 0.5 * ds * std::sin(chi0)};
-      const double chi = heading_at(f, max_radius_m, mid);
+      const double chi = heading_at(f, field, mid);
       if (!std::isfinite(chi0) || !std::isfinite(chi)) {
         out.non_finite.push_back(std::isfinite(chi0) ? mid : p);
         break;

@@ -4,6 +4,7 @@
 /// function (core/flow_field.hpp), so the picture shows whatever guidance the model flies.
 #include <vector>
 
+#include "core/model_settings.hpp"
 #include "core/runway_frame.hpp"
 #include "plot_geometry.hpp"
 
@@ -24,7 +25,7 @@ struct Streamlines {
 /// One field line per seed on the TMA boundary, followed with the midpoint rule along
 /// tma::flow_heading until it reaches the threshold, is 10 % outside the TMA or has flown
 /// three times round it. Lines shorter than three points are dropped.
-Streamlines flow_streamlines(const RunwayFrame& runway, real flow_max_radius_m, real tma_radius_m,
+Streamlines flow_streamlines(const RunwayFrame& runway, const FlowFieldSettings& field, real tma_radius_m,
                              const StreamlineSettings& settings);
 
 } // namespace tma::plot

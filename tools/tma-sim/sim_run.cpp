@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <memory>
@@ -80,6 +81,21 @@ LoadedRun load_run(const SimOptions& o) {
   return run;
 }
 
+/// Each aircraft's reference flight from its entry state (core/reference_flight.hpp).
+void attach_references(SimResult& result, const Scenario& scenario, const ModelSettings& model,
+                       const std::vector<PerformanceParams>& perf, const RunwayFrame& arrival_rwy) {
+  for (AircraftResult& a : result.aircraft) {
+    const auto it = std::find_if(scenario.aircraft.begin(), scenario.aircraft.end(),
+                                 [&](const ScenarioAircraft& s) { return s.id == a.id; });
+    if (it == scenario.aircraft.end()) continue;
+    const PerformanceParams& p = perf.at(static_cast<std::size_t>(it->perf_index));
+    a.reference = it->role == Role::Arrival
+                      ? arrival_reference(p, model, arrival_rwy, it->initial)
+                      : departure_reference(p, model, it->initial, it->desired_bearing_rad, it->target_alt_m,
+                                            it->target_tas_mps);
+  }
+}
+
 SimResult simulate_loaded(const SimOptions& o, const LoadedRun& run_cfg, std::ostream* progress,
                           std::string* backend_name) {
   const performance::PerformanceCatalog& types = *run_cfg.types;
@@ -121,6 +137,7 @@ SimResult simulate_loaded(const SimOptions& o, const LoadedRun& run_cfg, std::os
     merge(total, std::move(r));
   }
   total.mean_solve_ms = solve_count == 0 ? 0.0 : solve_sum / static_cast<double>(solve_count);
+  attach_references(total, sc.scenario, model, types.table(), arrival_rwy);
   return total;
 }
 

@@ -54,6 +54,14 @@ void write_results_json(const std::string& path, const RunInfo& info, const SimR
     o["envelope_violations"] = a.envelope_violations;
     if (a.role == Role::Departure && a.outcome == Outcome::Exited) o["exit_bearing_error_deg"] = a.final_bearing_error_deg;
     const FlightQuality q = flight_quality(a.role, rows_of(r.trajectory, a.id));
+    if (a.reference.reached) {
+      o["reference"] = {{"time_s", a.reference.time_s}, {"fuel_kg", a.reference.fuel_kg},
+                        {"turn_deg", a.reference.turn_deg}};
+      o["time_ratio"] = a.time_in_tma_s / a.reference.time_s;
+      o["fuel_ratio"] = a.fuel_kg / a.reference.fuel_kg;
+    } else {
+      o["reference"] = nullptr;  // the ideal pilot did not get there within an hour
+    }
     o["quality"] = {{"total_turn_deg", q.total_turn_deg},
                     {a.role == Role::Arrival ? "height_regained_m" : "height_lost_m", q.height_reversal_m},
                     {"steady_climb_fraction", q.steady_climb_fraction}};
@@ -83,7 +91,8 @@ void print_summary(std::ostream& out, const RunInfo& info, const SimResult& r) {
   out << std::left << std::setw(10) << "id" << std::setw(6) << "type" << std::setw(10) << "role" << std::setw(10)
       << "outcome" << std::right << std::setw(8) << "entry" << std::setw(10) << "time_s" << std::setw(10) << "fuel_kg"
       << std::setw(12) << "min_sep_nm" << std::setw(8) << "losses" << std::setw(10) << "brg_err" << std::setw(9)
-      << "turn_deg" << std::setw(8) << "rev_m" << std::setw(8) << "steady" << "\n";
+      << "turn_deg" << std::setw(8) << "rev_m" << std::setw(8) << "steady" << std::setw(8) << "t/ref" << std::setw(8)
+      << "f/ref" << "\n";
   out << std::fixed;
   for (const AircraftResult& a : r.aircraft) {
     out << std::left << std::setw(10) << a.id << std::setw(6) << a.type << std::setw(10)
@@ -98,6 +107,12 @@ void print_summary(std::ostream& out, const RunInfo& info, const SimResult& r) {
     const FlightQuality q = flight_quality(a.role, rows_of(r.trajectory, a.id));
     out << std::setw(9) << std::setprecision(0) << q.total_turn_deg << std::setw(8) << q.height_reversal_m << std::setw(7)
         << std::setprecision(0) << 100.0 * q.steady_climb_fraction << "%";
+    if (a.reference.reached && a.outcome != Outcome::Failed) {
+      out << std::setw(8) << std::setprecision(2) << a.time_in_tma_s / a.reference.time_s << std::setw(8)
+          << a.fuel_kg / a.reference.fuel_kg;
+    } else {
+      out << std::setw(8) << "-" << std::setw(8) << "-";
+    }
     if (!a.failure.empty()) out << "  (" << a.failure << ")";
     if (a.release_delay_steps > 0) out << "  (held " << a.release_delay_steps << " steps for traffic)";
     out << "\n";

@@ -6,9 +6,10 @@
 ///
 /// The profile, outward from the landing gate (the envelope's radius s_g along the field):
 /// inside the gate the glide path, z = tan(beta_f) s; from the gate out to s_g + L a level
-/// segment at the gate height z_g, on which the aircraft slows at idle from its present
+/// segment at the gate height z_g, on which the aircraft slows at idle from the entry
 /// speed to the gate speed (it meets the glide path from below at the gate, as an ILS
-/// approach does); beyond it the glide path again, from z_g at s_g + L. L is the level
+/// approach does); beyond it a continuous descent at idle at the entry speed, from z_g at
+/// s_g + L, at the type's own idle descent angle. L is the level
 /// distance the aircraft's own drag needs (prepare_tasks, from the performance model): on
 /// a 3 deg descent at idle an airliner barely slows (drag to weight is close to sin 3 deg),
 /// so a profile that descends all the way reaches the gate too fast, and a 60 s horizon
@@ -29,7 +30,7 @@ namespace tma {
 TMA_HD inline real profile_height_m(const ApproachProfile& p, real s_m) {
   if (s_m <= p.gate_m) return p.glide_tan * s_m;
   const real beyond = s_m - p.gate_m - p.decel_m;
-  return p.gate_z_m + (beyond > 0.0f ? p.glide_tan * beyond : 0.0f);
+  return p.gate_z_m + (beyond > 0.0f ? p.descent_tan * beyond : 0.0f);
 }
 
 TMA_HD inline real profile_tas_mps(const ApproachProfile& p, real s_m) {
