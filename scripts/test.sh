@@ -11,4 +11,9 @@ command -v ninja > /dev/null && generator=(-G Ninja)
 cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTMA_SANITIZE=ON -DTMA_BUILD_TOOLS=OFF \
   -DTMA_DDS=OFF -DTMA_CUDA=OFF
 cmake --build build-asan -j "$(nproc)" --target test_core test_config
-ctest --test-dir build-asan --output-on-failure -R "^(Atmosphere|Dynamics|FlowField|Envelope|Separation|LandingEnvelope|Resampling|Random|SmcOptimiser|Determinism|DepartureBearing|Fuel|DepartureAltitude|Speed|ArrivalHeading|DescentAngle|Objective|CostTerms|ConfigTest|CommittedConfigs|Rollout|PlantRelease)\\."
+# Every suite of the two sanitized binaries, read from the binaries themselves (a list of
+# names written here drifted: it missed LandingEnvelopeTest, AirTrack and Angles).
+suites="$(for t in build-asan/tests/core/test_core build-asan/tests/config/test_config; do
+  "$t" --gtest_list_tests | grep -E '^[A-Za-z0-9_/]+\.$' | tr -d '.'
+done | sort -u | paste -sd '|')"
+ctest --test-dir build-asan --output-on-failure -R "^(${suites})\\."

@@ -47,7 +47,7 @@ BackendStatus CpuBackend::load(const SmcProblem& problem, const SmcSettings& set
                     static_cast<std::uint32_t>(l), 0);
       Control* c = &controls_[static_cast<std::size_t>(l) * stride()];
       for (int i = 0; i < n_; ++i) {
-        const EnvelopeLimits phase = phase_envelope(env, problem_.tasks[static_cast<std::size_t>(i)].role);
+        const EnvelopeLimits phase = task_envelope(env, problem_.tasks[static_cast<std::size_t>(i)]);
         for (int k = 0; k < h_; ++k) {
           const std::size_t idx = static_cast<std::size_t>(i * h_ + k);
           const Control uniform = uniform_control(phase, rng);  // drawn always: same stream use
@@ -164,7 +164,7 @@ BackendStatus CpuBackend::resample_and_perturb(int iteration) {
         const int a = ancestors[static_cast<std::size_t>(l * n_ + i)];
         const Control* src = &controls_[static_cast<std::size_t>(a) * stride() + static_cast<std::size_t>(i * h_)];
         Control* dst = &scratch_[static_cast<std::size_t>(l) * stride() + static_cast<std::size_t>(i * h_)];
-        const EnvelopeLimits phase = phase_envelope(env, problem_.tasks[static_cast<std::size_t>(i)].role);
+        const EnvelopeLimits phase = task_envelope(env, problem_.tasks[static_cast<std::size_t>(i)]);
         for (int k = 0; k < h_; ++k) dst[k] = perturb_control(phase, settings_.perturbation, src[k], rng);
         if (limits_control_changes(phase)) {
           limit_plan_changes(phase, flown_control(problem_.tasks[static_cast<std::size_t>(i)]), dst, h_);

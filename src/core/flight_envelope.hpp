@@ -6,6 +6,7 @@
 #include "aircraft_state.hpp"
 #include "hd.hpp"
 #include "model_settings.hpp"
+#include "problem.hpp"
 
 namespace tma {
 
@@ -52,6 +53,12 @@ TMA_HD inline EnvelopeLimits phase_envelope(const EnvelopeLimits& e, Role role) 
     out.climb_min_rad = std::fmax(e.climb_min_rad, e.departure_climb_min_rad);
   }
   return out;
+}
+
+/// The limits one aircraft's plan is drawn and checked within this update: its phase's,
+/// unless its task lifts them (AircraftTask::climb_recovery).
+TMA_HD inline EnvelopeLimits task_envelope(const EnvelopeLimits& e, const AircraftTask& t) {
+  return t.climb_recovery != 0 ? e : phase_envelope(e, t.role);
 }
 
 TMA_HD inline unsigned check_control_envelope(const EnvelopeLimits& e, const Control& c) {

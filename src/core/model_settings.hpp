@@ -97,6 +97,9 @@ struct ReferenceProfileSettings {
   /// that starts to slow a little late (at 1 the profile leaves none, and a late start
   /// meets the gate too fast).
   real decel_margin = 1.3f;
+  /// An arrival more than this below its profile may climb (EnvelopeLimits'
+  /// arrival_climb_max_rad is lifted for it): the way back after a missed approach.
+  real recovery_below_m = 200.0f;
 };
 
 /// Control changes between consecutive steps at which the smoothness term reaches 0.

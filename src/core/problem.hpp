@@ -29,6 +29,9 @@ struct AircraftTask {
   /// the distance to go at the start of the horizon (the progress term's start).
   ApproachProfile profile;
   real start_distance_m = 0;
+  /// 1: this update the phase's climb limit is lifted (an arrival far below its profile,
+  /// after a missed approach, may climb back: flight_envelope.hpp task_envelope).
+  int climb_recovery = 0;
 };
 
 /// Everything a rollout reads; pointers refer to host or device arrays.

@@ -86,9 +86,9 @@ struct alignas(16) AirTrackStep {
 };
 
 /// UnaryViolation bits of predicted step k: control c and the state s after the step.
-TMA_HD inline unsigned step_envelope_violations(const ProblemView& pv, const PerformanceParams& perf, Role role,
-                                                const Control& c, const AircraftState& s) {
-  return check_control_envelope(phase_envelope(pv.model.envelope, role), c) | check_state_envelope(pv.model.envelope, s, perf.oew_kg);
+TMA_HD inline unsigned step_envelope_violations(const ProblemView& pv, const PerformanceParams& perf,
+                                                const AircraftTask& t, const Control& c, const AircraftState& s) {
+  return check_control_envelope(task_envelope(pv.model.envelope, t), c) | check_state_envelope(pv.model.envelope, s, perf.oew_kg);
 }
 
 /// A sample's use of its particle's track (air_track): `steps` holds one AirTrackStep per
@@ -190,7 +190,7 @@ TMA_HD inline void rollout_aircraft_step(const ProblemView& pv, int i, int k, co
     const StepResult r = step_with_wind(s, air, w, pv.model.dt_s);
     s = r.next;
     sums.burn_kg += r.fuel_kg;
-    note_violations(out, step_envelope_violations(pv, perf, t.role, c, s), k);
+    note_violations(out, step_envelope_violations(pv, perf, t, c, s), k);
   }
   const bool in_envelope = accumulate_step_terms(pv, t, s, k + 1, sums);
   if (in_envelope && out.landed_step == 0) out.landed_step = k + 1;
@@ -235,7 +235,7 @@ TMA_HD inline void air_track(const ProblemView& pv, int i, const Control* contro
     step.config = aero_config_for(pv.model.approach, t.role, pv.arrival_runway, s);
     step.air = step_air(perf, step.config, s, c, ct, dt);
     s = step_with_wind(s, step.air, w, dt).next;
-    step.envelope_violations = step_envelope_violations(pv, perf, t.role, c, s);
+    step.envelope_violations = step_envelope_violations(pv, perf, t, c, s);
     step.smooth = step_smoothness_score(pv, t, controls, at, k);
     steps[k] = step;
   }

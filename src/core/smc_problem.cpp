@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "control_trig.hpp"
+#include "costs/approach_profile.hpp"
 #include "dynamics.hpp"
 #include "flow_field.hpp"
 #include "fuel_flow.hpp"
@@ -75,6 +76,10 @@ void prepare_tasks(SmcProblem& problem) {
     if (t.role == Role::Arrival && m.profile.enabled) {
       t.profile = approach_profile_for(p, m, t.initial);
       t.start_distance_m = flow_sample_at(problem.arrival_runway, m.flow, t.initial.x_m, t.initial.y_m).distance_m;
+      // Far below its profile (a missed approach, a long wait for traffic), an arrival may
+      // climb back: without it, one that went round low could never rejoin the profile and
+      // was pressed into the floor by traffic (mixed scenario, 3 seeds of 10).
+      t.climb_recovery = t.initial.z_m < profile_height_m(t.profile, t.start_distance_m) - m.profile.recovery_below_m;
     }
   }
 }

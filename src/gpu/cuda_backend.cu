@@ -68,7 +68,7 @@ __global__ void init_controls_kernel(ProblemView pv, int particles, int warm_par
   RngStream rng(seed, RngPurpose::InitialControls, update, 0, static_cast<std::uint32_t>(l), 0);
   Control* c = controls + static_cast<std::size_t>(l) * n * h;
   for (int i = 0; i < n; ++i) {
-    const EnvelopeLimits phase = phase_envelope(pv.model.envelope, pv.tasks[i].role);
+    const EnvelopeLimits phase = task_envelope(pv.model.envelope, pv.tasks[i]);
     for (int k = 0; k < h; ++k) {
       const int idx = i * h + k;
       const Control uniform = uniform_control(phase, rng);
@@ -213,7 +213,7 @@ __global__ void resample_perturb_kernel(ProblemView pv, int particles, std::uint
   const int a = systematic_ancestor(cdf + static_cast<std::size_t>(i) * particles, particles, r.uniform(), l);
   const Control* from = src + static_cast<std::size_t>(a) * n * h + i * h;
   Control* to = dst + static_cast<std::size_t>(l) * n * h + i * h;
-  const EnvelopeLimits phase = phase_envelope(pv.model.envelope, pv.tasks[i].role);
+  const EnvelopeLimits phase = task_envelope(pv.model.envelope, pv.tasks[i]);
   for (int k = 0; k < h; ++k) to[k] = perturb_control(phase, sigma, from[k], rng);
   if (limits_control_changes(phase)) limit_plan_changes(phase, flown_control(pv.tasks[i]), to, h);
 }

@@ -10,6 +10,7 @@
 #include <ostream>
 #include <string>
 
+#include "core/flight_quality.hpp"
 #include "sim_run.hpp"
 
 namespace tma::sim {
@@ -62,6 +63,25 @@ INSTANTIATE_TEST_SUITE_P(ClosedLoop, SingleAircraftSets,
                                            SingleSet{"ReportDepartures", "report_departures.yaml", Role::Departure},
                                            SingleSet{"GatwickDepartures", "egkk_departures.yaml", Role::Departure}),
                          [](const ::testing::TestParamInfo<SingleSet>& p) { return std::string(p.param.name); });
+
+// Issue 15's acceptance for arrivals, on the test profile: each lands on its first approach
+// (no loop: at most 90 deg more turning than its reference flight), in at most 1.25 times
+// the reference's time and fuel, never climbs once its descent began, and its climb
+// command changes by at most 1 deg on at least 95 % of steps.
+TEST(ClosedLoop, ArrivalsFromEverySideLandFirstTimeOnAContinuousDescent) {
+  const SimResult r = run("quality_arrivals.yaml");
+  ASSERT_EQ(r.aircraft.size(), 4u);
+  for (const AircraftResult& a : r.aircraft) {
+    ASSERT_EQ(a.outcome, Outcome::Landed) << a.id << " " << a.failure;
+    ASSERT_TRUE(a.reference.reached) << a.id;
+    const FlightQuality q = flight_quality(a.role, rows_of(r.trajectory, a.id));
+    EXPECT_LE(q.total_turn_deg, a.reference.turn_deg + 90.0) << a.id;
+    EXPECT_LE(a.time_in_tma_s, 1.25 * a.reference.time_s) << a.id;
+    EXPECT_LE(a.fuel_kg, 1.25 * a.reference.fuel_kg) << a.id;
+    EXPECT_LE(q.height_reversal_m, 30.0) << a.id;
+    EXPECT_GE(q.steady_climb_fraction, 0.95) << a.id;
+  }
+}
 
 TEST(ClosedLoop, HeadOnPairKeepsSeparation) {
   const SimResult r = run("head_on.yaml");

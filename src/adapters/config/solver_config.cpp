@@ -113,6 +113,7 @@ void read_profile(ConfigNode n, ReferenceProfileSettings& p) {
   p.enabled = n.boolean("enabled", p.enabled);
   read_deg(n, "angle_scale_deg", p.angle_scale_rad, 0.1, 20);
   read_real(n, "decel_margin", p.decel_margin, 1, 3);
+  read_real(n, "recovery_below_m", p.recovery_below_m, 0, 5000);
   n.finish();
 }
 
