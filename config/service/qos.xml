@@ -13,8 +13,16 @@
   loop has stalled is caught instead by the per-aircraft Deadline.
 
   Resource limits: Fast DDS keeps at most 10 instances by default, which would refuse the
-  11th aircraft; the keyed topics (states, advisories) allow 1,000 aircraft at once, and
-  writers unregister an aircraft when they dispose it, so a day's traffic does not pile up.
+  11th aircraft; the keyed topics' writers (states, advisories) allow 1,000 aircraft at once,
+  and writers unregister an aircraft when they dispose it, so a day's traffic does not pile up.
+  The service's states reader is shared by every source, and Fast DDS 2.9 has no per-writer
+  instance limit on a reader and never frees the instance of a live writer that does not
+  unregister it: one writer flooding new ids (issue 22) filled the old 1,000 and every new
+  real aircraft was refused from then on. It now allows 8,192 instances, counts what Fast DDS
+  refuses or loses (sample_rejected / sample_lost, in ServiceStatus), and is recreated, empty
+  and VOLATILE, when it holds 3/4 of that (src/adapters/dds/endpoints.hpp,
+  recycle_when_full), so it is never full for long; per-source limits on ids are the
+  service's (picture.sources in its config).
 
   Transport: UDPv4 only (Fast DDS's default UDP transport and default discovery, which work on
   loopback and with any display that keeps the defaults). Shared memory is left out on
@@ -80,9 +88,10 @@
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>4000</max_samples>
-          <max_instances>1000</max_instances>
+          <max_samples>32768</max_samples>
+          <max_instances>8192</max_instances>
           <max_samples_per_instance>4</max_samples_per_instance>
+          <allocated_samples>256</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>

@@ -11,10 +11,15 @@ add_library(tma_service STATIC
   aircraft_types.cpp
   backend_factory.cpp
   conflict_probe.cpp
+  log_text.cpp
+  plausibility.cpp
+  priority.cpp
   plan_book.cpp
   sample_validation.cpp
   service_config.cpp
   signal_watch.cpp
+  source_book.cpp
+  source_clock.cpp
   solve_worker.cpp
   traffic_picture.cpp
   update_clock.cpp

@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "backend_factory.hpp"
 #include "conflict_probe.hpp"
+#include "log_text.hpp"
+#include "priority.hpp"
 #include "update_clock.hpp"
 #include "core/model_settings.hpp"
 
@@ -40,15 +43,20 @@ AdvisoryService::AdvisoryService(ServiceConfig config, ServiceOptions options, S
 
   PictureSettings picture = config_.picture;
   picture.hold_for_restart = config_.clock.mode == ClockMode::Lockstep;  // for restart_run
+  picture.rate = config_.clock.rate;  // after any --rate override
   picture_ = std::make_unique<TrafficPicture>(
       picture, [this](const std::string& t) { return types_.resolve(t); },
       [](const std::string& id, RejectReason r, const std::string& detail) {
-        spdlog::warn("aircraft {}: sample rejected ({}): {} [logged once per aircraft and reason]", id,
+        spdlog::warn("aircraft {}: sample rejected ({}): {} [logged once per aircraft and reason]", log_text(id),
                      reject_reason_name(r), detail);
       },
       [](const std::string& id, const std::string& type, const TypeInfo& info) {
-        spdlog::warn("aircraft {}: type '{}' has no performance data, advised on a surrogate ({}): {}", id, type,
-                     info.model_type, info.reason);
+        spdlog::warn("aircraft {}: type '{}' has no performance data, advised on a surrogate ({}): {}", log_text(id),
+                     log_text(type), info.model_type, info.reason);
+      },
+      [](const std::string& source, const std::string& why) {
+        spdlog::warn("source {}: over its limit ({}): its new ids are rejected and its aircraft not advised "
+                     "[logged once per source]", source, why);
       });
 
   const bool realtime = config_.clock.mode == ClockMode::Realtime;
@@ -70,8 +78,17 @@ AdvisoryService::AdvisoryService(ServiceConfig config, ServiceOptions options, S
   sh.on_sample = [this](dds::StateMessage&& m) { picture_->offer(m, steady_clock::now()); };
   sh.on_disposed = [this](const std::string& id) { picture_->remove(id); };
   sh.on_liveliness = [](int alive) { spdlog::info("state sources alive: {}", alive); };
-  states_ = std::make_unique<dds::Reader<dds::StateMessage>>(*domain_, config_.dds.topics.states,
-                                                              dds::EndpointQos{"tma_states_reader", requested}, sh);
+  sh.on_refused = [this](std::uint32_t refused, std::uint32_t lost, const std::string& what) {
+    dds_refused_ = refused;
+    dds_lost_ = lost;
+    // Logged when it first happens and at each recreation of the reader, not per sample.
+    if (what.rfind("reader", 0) == 0 || !warned_refused_.exchange(true)) {
+      spdlog::warn("states reader: {} ({} samples refused, {} lost so far)", what, refused, lost);
+    }
+  };
+  dds::EndpointQos states_qos{"tma_states_reader", requested};
+  states_qos.recycle_when_full = true;
+  states_ = std::make_unique<dds::Reader<dds::StateMessage>>(*domain_, config_.dds.topics.states, states_qos, sh);
   if (!realtime) {
     dds::ReaderHandlers<dds::FrameMessage> fh;
     fh.on_sample = [this](dds::FrameMessage&& f) { frames_.push(std::move(f)); };
@@ -139,6 +156,7 @@ void AdvisoryService::run_lockstep() {
     // for late joiners, so a re-match delivers it again): already advised.
     if (last && f->run == run && f->frame <= *last) continue;
     const bool new_run = last && f->run != run;
+    picture_->set_frame_time(f->time_s);
     if (new_run) {
       spdlog::info("frame {}: a new run of the source (the last ended at frame {}): its plans are forgotten",
                    f->frame, *last);
@@ -183,17 +201,35 @@ std::vector<ActiveAircraft> AdvisoryService::controller_input(const std::vector<
   return in;
 }
 
-void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& all_tracks,
-                             std::optional<SteadyTime> budget_end, std::optional<SteadyTime> publish_by,
-                             bool new_run) {
+void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& heard, std::optional<SteadyTime> budget_end,
+                             std::optional<SteadyTime> publish_by, bool new_run) {
   const SteadyTime started = steady_clock::now();
-  // The problem holds at most kMaxAircraft; the rest (first seen last) are advised to hold.
-  const std::size_t n_solved = std::min<std::size_t>(all_tracks.size(), static_cast<std::size_t>(kMaxAircraft));
-  if (all_tracks.size() > n_solved) {
-    spdlog::warn("update {}: {} aircraft, the optimiser takes {}: the rest get hold advisories", k, all_tracks.size(),
-                 kMaxAircraft);
+  // Aircraft of a source over its limits are not advised (source_book.hpp): they never take
+  // the optimiser's or the network's time from the aircraft of sources within theirs.
+  std::vector<Track> all_tracks;
+  all_tracks.reserve(heard.size());
+  for (const Track& t : heard) {
+    if (!t.source_over_limit) all_tracks.push_back(t);
   }
-  const std::vector<Track> tracks(all_tracks.begin(), all_tracks.begin() + static_cast<long>(n_solved));
+  const int unadvised = static_cast<int>(heard.size() - all_tracks.size());
+  // The problem holds at most kMaxAircraft; the rest get hold advisories (priority.hpp).
+  std::vector<AircraftState> states;
+  states.reserve(all_tracks.size());
+  for (const Track& t : all_tracks) states.push_back(t.state);
+  const Runway& rwy = config_.airport.runway(config_.airport.arrival_runway);
+  const std::vector<std::size_t> chosen = choose_for_optimiser(states, static_cast<std::size_t>(kMaxAircraft),
+                                                               rwy.threshold_x_m, rwy.threshold_y_m);
+  const int over_capacity = static_cast<int>(all_tracks.size() - chosen.size());
+  if (over_capacity > 0) {
+    spdlog::warn("update {}: {} aircraft, the optimiser takes {}: {} furthest from the runway and from other "
+                 "aircraft get hold advisories", k, all_tracks.size(), kMaxAircraft, over_capacity);
+  }
+  std::vector<Track> tracks;
+  std::vector<int> plan_of(all_tracks.size(), -1);  // index into the solve's plans
+  for (std::size_t c = 0; c < chosen.size(); ++c) {
+    plan_of[chosen[c]] = static_cast<int>(c);
+    tracks.push_back(all_tracks[chosen[c]]);
+  }
 
   std::optional<SolveOutcome> out;
   if (worker_->submit(SolveJob{k, controller_input(tracks), budget_end, new_run})) {
@@ -211,10 +247,11 @@ void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& all_trac
   dds::StatusMessage status;
   for (std::size_t i = 0; i < all_tracks.size(); ++i) {
     const Track& t = all_tracks[i];
-    if (solved && i < n_solved) {
-      const AircraftPlan& plan = out->result.plans[i];
+    if (solved && plan_of[i] >= 0) {
+      const AircraftPlan& plan = out->result.plans[static_cast<std::size_t>(plan_of[i])];
       advisories.push_back(builder_->solved(t, plan, k, out->result));
       plans_.record(t.id, k, plan.controls);
+      ++status.solved_advisories;
       continue;
     }
     std::optional<std::vector<Control>> shifted = plans_.shifted(t.id, k);
@@ -228,38 +265,64 @@ void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& all_trac
   std::vector<std::string> ids;
   for (const Track& t : all_tracks) ids.push_back(t.id);
   plans_.keep_only(ids);
+  const std::set<std::string> now_advised(ids.begin(), ids.end());
   for (const std::string& gone : advised_) {
-    if (std::find(ids.begin(), ids.end(), gone) == ids.end()) advisories_->dispose(gone);
+    if (now_advised.count(gone) == 0) advisories_->dispose(gone);
   }
   advised_ = ids;
 
   status.service = config_.name.substr(0, dds::IdlBounds::id_chars);
   status.update = k;
+  // The service's clock in source time (not the newest sample: a sample from the future
+  // must not set it); before it knows one, the newest sample advised.
+  const std::optional<double> clock_s = picture_->clock_now_s(budget_end ? started : steady_clock::now());
   for (const Track& t : all_tracks) status.picture_time_s = std::max(status.picture_time_s, t.time_s);
+  if (clock_s) status.picture_time_s = *clock_s;
   status.solve_ms = out ? out->result.solve_ms : duration<double, std::milli>(steady_clock::now() - started).count();
   status.budget_ms = budget_end ? duration<double, std::milli>(*budget_end - started).count() : 0.0;
   status.iterations = out ? out->result.iterations_done : 0;
   status.stopped_early = out && out->result.stopped_early;
-  status.deadline_met = solved && (!publish_by || steady_clock::now() <= *publish_by);
+  // Met only when every aircraft that needed a plan got a real one, on time.
+  status.deadline_met = solved && over_capacity == 0 && (!publish_by || steady_clock::now() <= *publish_by);
   status.backend = worker_->backend_name();
   status.active_aircraft = static_cast<int>(all_tracks.size());
   status.advisories = static_cast<int>(advisories.size());
+  status.held_over_capacity = solved ? over_capacity : 0;
+  status.unadvised_aircraft = unadvised;
   status.infeasible_aircraft = solved ? out->result.infeasible_aircraft : 0;
   status.surrogate_aircraft = static_cast<int>(
       std::count_if(all_tracks.begin(), all_tracks.end(), [](const Track& t) { return t.type.surrogate; }));
   status.missed_ticks = static_cast<std::uint32_t>(missed_ticks_);
   const auto r = picture_->rejections();
-  status.rejected = dds::RejectionCounts{r[0], r[1], r[2], r[3], r[4], r[5]};
+  status.rejected = dds::RejectionCounts{r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8], r[9]};
+  status.dds_rejected_samples = dds_refused_.load();
+  status.dds_lost_samples = dds_lost_.load();
+  fill_sources(status);
   const dds::WriteResult w = status_->write(status);
   if (!w.ok) spdlog::error("update {}: status not published: {}", k, w.error);
   ++updates_done_;
   if (on_update_) on_update_(status);
 }
 
+void AdvisoryService::fill_sources(dds::StatusMessage& status) const {
+  std::vector<SourceStats> sources = picture_->source_stats();
+  status.sources = static_cast<int>(sources.size());
+  status.sources_over_limit = static_cast<int>(picture_->sources_over_limit());
+  // The IDL holds 16: the sources with the most rejections (the ones to look at) first.
+  std::stable_sort(sources.begin(), sources.end(),
+                   [](const SourceStats& a, const SourceStats& b) { return a.rejected > b.rejected; });
+  if (sources.size() > dds::IdlBounds::status_sources) sources.resize(dds::IdlBounds::status_sources);
+  for (const SourceStats& s : sources) {
+    status.source_status.push_back(dds::SourceStatusMessage{s.source.substr(0, dds::IdlBounds::source_chars), s.aircraft,
+                                                            s.accepted, s.rejected, s.over_limit_rejected, s.future,
+                                                            s.over_limit});
+  }
+}
+
 void AdvisoryService::publish(std::vector<dds::AdvisoryMessage>& advisories) {
   for (const dds::AdvisoryMessage& a : advisories) {
     const dds::WriteResult w = advisories_->write(a);
-    if (!w.ok) spdlog::error("advisory for {} not published: {}", a.id, w.error);
+    if (!w.ok) spdlog::error("advisory for {} not published: {}", log_text(a.id), w.error);
   }
 }
 

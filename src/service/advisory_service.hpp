@@ -8,6 +8,7 @@
 ///
 /// The DDS reader threads only copy samples into the picture; the controller runs on the
 /// SolveWorker's thread; this class's run() is the update loop.
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -54,6 +55,7 @@ class AdvisoryService {
               std::optional<SteadyTime> publish_by, bool new_run);
   std::vector<ActiveAircraft> controller_input(const std::vector<Track>& tracks) const;
   void publish(std::vector<dds::AdvisoryMessage>& advisories);
+  void fill_sources(dds::StatusMessage& status) const;
   bool wait_for_first_sample();
 
   ServiceConfig config_;
@@ -69,6 +71,10 @@ class AdvisoryService {
   std::uint64_t updates_done_ = 0;
   std::uint64_t missed_ticks_ = 0;
   bool warned_busy_ = false;
+  // Written by the states reader's thread (on_refused), read by the update loop.
+  std::atomic<std::uint32_t> dds_refused_{0};
+  std::atomic<std::uint32_t> dds_lost_{0};
+  std::atomic<bool> warned_refused_{false};
 
   // Fed by the DDS readers; declared before them so that they outlive the readers.
   std::unique_ptr<TrafficPicture> picture_;

@@ -19,6 +19,7 @@ TypeInfo AircraftTypes::resolve(const std::string& icao_type) {
   // present) is the last resort should the catalogue ever say otherwise.
   const auto it = row_of_.find(r.model_type);
   info.perf_index = it != row_of_.end() ? it->second : row_of_.at("A320");
+  info.cruise_mach = table_[static_cast<std::size_t>(info.perf_index)].cruise_mach;
   return info;
 }
 

@@ -18,6 +18,7 @@ struct TypeInfo {
   std::string model_type;  ///< whose performance is used
   bool surrogate = false;
   std::string reason;      ///< why a surrogate (the catalogue's rule)
+  double cruise_mach = 0;  ///< of the model type (plausibility of speed); 0 unknown
 };
 
 class AircraftTypes {

@@ -13,6 +13,10 @@ const char* reject_reason_name(RejectReason r) {
     case RejectReason::Stale: return "stale";
     case RejectReason::CallsignChanged: return "callsign_changed";
     case RejectReason::Malformed: return "malformed";
+    case RejectReason::Future: return "future";
+    case RejectReason::SourceLimit: return "source_limit";
+    case RejectReason::OtherSource: return "other_source";
+    case RejectReason::Implausible: return "implausible";
   }
   return "unknown";
 }

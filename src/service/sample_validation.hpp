@@ -11,8 +11,14 @@
 namespace tma::service {
 
 /// Why a sample was rejected; the order of RejectionCounts in idl/service_status.idl.
-enum class RejectReason : int { NotFinite = 0, OutOfRange, TimeBackwards, Stale, CallsignChanged, Malformed };
-constexpr int kRejectReasons = 6;
+/// Future: ahead of the service's clock (source_clock.hpp). SourceLimit: the source is over
+/// a limit (source_book.hpp). OtherSource: the id is held by another live source.
+/// Implausible: inside the absolute ranges but not for an aircraft in that phase of flight.
+enum class RejectReason : int {
+  NotFinite = 0, OutOfRange, TimeBackwards, Stale, CallsignChanged, Malformed, Future, SourceLimit, OtherSource,
+  Implausible
+};
+constexpr int kRejectReasons = 10;
 const char* reject_reason_name(RejectReason r);
 
 /// Plausible values for any aircraft in a TMA (wider than the model's envelope: an aircraft

@@ -31,9 +31,21 @@ ClockSettings read_clock(config::ConfigNode n) {
   return c;
 }
 
-PictureSettings read_picture(config::ConfigNode n, double interval_s) {
+SourceLimits read_source_limits(config::ConfigNode n) {
+  SourceLimits l;
+  l.max_aircraft = static_cast<std::uint32_t>(n.integer("max_aircraft", l.max_aircraft, 1, 5000));
+  l.new_ids_per_s = n.number("new_ids_per_s", l.new_ids_per_s, 0.001, 1000.0);
+  l.max_sources = static_cast<std::uint32_t>(n.integer("max_sources", l.max_sources, 1, 4096));
+  n.finish();
+  return l;
+}
+
+PictureSettings read_picture(config::ConfigNode n, double interval_s, double rate) {
   PictureSettings p;
   p.stale_after_s = n.number("stale_after_s", 2.0 * interval_s, 0.1, 3600.0);
+  p.future_after_s = n.number("future_after_s", 2.0 * interval_s, 0.1, 3600.0);
+  p.rate = rate;
+  p.sources = read_source_limits(n.child("sources"));
   n.finish();
   return p;
 }
@@ -71,7 +83,7 @@ ServiceConfig load_service_config(const std::string& path) {
   c.wind = config::read_wind_settings(root.child("wind"));
   c.openap_dir = relative_to(path, root.text("openap_dir", ""));
   c.clock = read_clock(root.child("clock"));
-  c.picture = read_picture(root.child("picture"), c.interval_s());
+  c.picture = read_picture(root.child("picture"), c.interval_s(), c.clock.rate);
   c.dds = read_dds(root.child("dds"), path);
   root.finish();
   return c;

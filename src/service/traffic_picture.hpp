@@ -1,10 +1,18 @@
 #pragma once
 /// @file traffic_picture.hpp
 /// @brief The latest valid state of every aircraft (issue 5, ARCHITECTURE decision 7).
-/// Samples arrive on the DDS reader's thread and are validated here: bad values, time going
-/// backwards, samples older than the staleness limit and an id that changes callsign are
-/// rejected and counted per reason, and logged once per aircraft and reason; an unknown type
-/// gets a flagged surrogate. The update loop takes the active aircraft from its own thread.
+/// Samples arrive on the DDS reader's thread and are validated here: bad values, values
+/// implausible for an aircraft, time going backwards, samples behind (stale) or ahead
+/// (future) of the service's clock (source_clock.hpp), an id that changes callsign or is
+/// held by another live source, and new ids of a source over its limits (source_book.hpp)
+/// are rejected and counted per reason and per source, and logged once per aircraft and
+/// reason (once per source for its limits; ids escaped); an unknown type gets a flagged
+/// surrogate. The update loop takes the active aircraft from its own thread.
+///
+/// Callsigns: a track keeps the first non-empty callsign it is given. A track first seen
+/// without one (a feed that has not yet decoded the identification) takes the first it gets,
+/// once; a different one after that is rejected. An empty callsign later is accepted (not
+/// transmitted), and the track keeps its callsign.
 #include <array>
 #include <chrono>
 #include <condition_variable>
@@ -19,7 +27,10 @@
 
 #include "adapters/dds/messages.hpp"
 #include "aircraft_types.hpp"
+#include "plausibility.hpp"
 #include "sample_validation.hpp"
+#include "source_book.hpp"
+#include "source_clock.hpp"
 
 namespace tma::service {
 
@@ -27,11 +38,16 @@ using SteadyClock = std::chrono::steady_clock;
 using SteadyTime = SteadyClock::time_point;
 
 struct PictureSettings {
-  /// A sample older than the newest one in the picture by more than this (source seconds)
-  /// is stale; an aircraft not heard from for this long (wall time, scaled by 1/K) leaves
-  /// the active set.
+  /// A sample behind the service's clock by more than this (source seconds) is stale; an
+  /// aircraft not heard from for this long (wall time, scaled by 1/K) leaves the active set.
   double stale_after_s = 20.0;
+  /// A sample ahead of the service's clock by more than this (source seconds) is future.
+  double future_after_s = 20.0;
+  /// K, source seconds per wall second (the service's clock rate).
+  double rate = 1.0;
   SampleLimits limits;
+  PlausibilityLimits plausibility;
+  SourceLimits sources;
   /// Lockstep: a sample rejected as going back in time or stale is also held (the newest
   /// per aircraft), so that restart_run can admit it when it turns out to be a new run's.
   bool hold_for_restart = false;
@@ -46,6 +62,7 @@ struct RunRestart {
 /// What the picture keeps of one aircraft.
 struct Track {
   std::string id;
+  std::string source;  ///< the DDS writer it came from (empty: not known)
   std::string callsign;
   std::string icao_type;
   Role role = Role::Arrival;
@@ -56,6 +73,7 @@ struct Track {
   std::uint64_t order = 0;          ///< first-seen order: the controller's input order
   SteadyTime received_at;
   bool rejected_since_taken = false; ///< a sample was rejected since the last update took it
+  bool source_over_limit = false;    ///< set by take_active/take_frame: its source is over a limit
 };
 
 class TrafficPicture {
@@ -65,18 +83,23 @@ class TrafficPicture {
   /// sample rejected for a reason, and the first time it is seen on a surrogate type.
   using RejectionLog = std::function<void(const std::string& id, RejectReason, const std::string& detail)>;
   using SurrogateLog = std::function<void(const std::string& id, const std::string& icao_type, const TypeInfo&)>;
+  /// Called (under the lock) the first time a source goes over a limit.
+  using SourceLog = std::function<void(const std::string& source, const std::string& why)>;
 
   TrafficPicture(PictureSettings settings, TypeResolver resolve, RejectionLog on_rejection = {},
-                 SurrogateLog on_surrogate = {});
+                 SurrogateLog on_surrogate = {}, SourceLog on_source_over_limit = {});
 
-  /// Validates and keeps a sample; returns the reason when it is rejected. Thread-safe.
+  /// Validates and keeps a sample (m.writer: its source); returns the reason when it is
+  /// rejected. Thread-safe.
   std::optional<RejectReason> offer(const dds::StateMessage& m, SteadyTime received_at);
 
   /// The source says the aircraft is gone (DDS disposal): it leaves the picture at once.
-  /// A picture left empty, by this or by take_active, forgets its time (the newest sample's,
-  /// which staleness is judged against): a source that starts again from an earlier time,
-  /// such as the next run of a lockstep source or a replay started over, is then not stale.
   void remove(const std::string& id);
+
+  /// Lockstep: the time of the frame being advised; samples are judged against it.
+  void set_frame_time(double time_s);
+  /// The service's clock in source time at `at` (none before the first sample or frame).
+  std::optional<double> clock_now_s(SteadyTime at) const;
 
   /// Aircraft heard within `max_silence` of `now`, in first-seen order; clears their
   /// rejected-since flags. Aircraft silent for much longer are forgotten.
@@ -88,7 +111,8 @@ class TrafficPicture {
 
   /// Lockstep, at the first frame of a new run of the source (`ids` at `time_s`): the
   /// previous run's tracks leave the picture (those not listed and those ahead of `time_s`:
-  /// a source killed before it disposed of its aircraft leaves them behind), then the held
+  /// a source killed before it disposed of its aircraft leaves them behind), the frame time
+  /// becomes `time_s`, then the held
   /// samples of the listed aircraft (PictureSettings::hold_for_restart: rejected against
   /// those tracks as going back in time or stale) are offered again.
   RunRestart restart_run(const std::vector<std::string>& ids, double time_s);
@@ -100,18 +124,34 @@ class TrafficPicture {
   /// Rejections since start, indexed by RejectReason.
   std::array<std::uint32_t, kRejectReasons> rejections() const;
   std::size_t size() const;
+  std::vector<SourceStats> source_stats() const;
+  std::uint32_t sources_over_limit() const;
+
+  /// Rejections logged per aircraft at most this many (id, reason) pairs; beyond, they are
+  /// counted only (a flood of ids must not grow memory without bound).
+  static constexpr std::size_t kMaxLogged = 4096;
+  /// Lockstep samples held for restart_run at most.
+  static constexpr std::size_t kMaxHeld = 1024;
+  /// ICAO types resolved and kept at most (a flood of made-up types is resolved uncached).
+  static constexpr std::size_t kMaxTypes = 512;
 
  private:
   /// offer under the lock (the caller wakes the waiters).
   std::optional<RejectReason> offer_locked(const dds::StateMessage& m, SteadyTime received_at);
   std::optional<Rejection> check_history(const dds::StateMessage& m, const Track* t) const;
-  void reject(const std::string& id, const Rejection& r);
+  std::optional<Rejection> check_source(const dds::StateMessage& m, const Track* t, SteadyTime at);
+  std::optional<Rejection> check_clock(const dds::StateMessage& m, SteadyTime at);
+  TypeInfo type_of(const std::string& icao_type);
+  void reject(const dds::StateMessage& m, const Rejection& r, SteadyTime at);
+  void erase_track(std::map<std::string, Track>::iterator it);
+  std::chrono::nanoseconds silence() const;
   bool frame_complete(const std::vector<std::string>& ids, double time_s) const;
 
   PictureSettings settings_;
   TypeResolver resolve_;
   RejectionLog on_rejection_;
   SurrogateLog on_surrogate_;
+  SourceLog on_source_over_limit_;
 
   mutable std::mutex mutex_;
   std::condition_variable accepted_;
@@ -120,14 +160,14 @@ class TrafficPicture {
   std::set<std::pair<std::string, int>> logged_;  ///< (id, reason) already logged
   std::map<std::string, TypeInfo> types_;         ///< resolution per ICAO type
   std::uint64_t next_order_ = 0;
-  std::optional<double> newest_time_s_;  ///< none while the picture is empty
+  SourceClock clock_;
+  SourceBook book_;
+  bool log_full_noted_ = false;
   struct Held {
     dds::StateMessage message;
     SteadyTime received_at;
   };
   std::map<std::string, Held> held_;  ///< hold_for_restart: the last such rejection per aircraft
-
-  void forget_time_if_empty();
 };
 
 } // namespace tma::service

@@ -94,21 +94,21 @@ TEST_F(PictureTest, SamplesFarBehindThePictureAreStale) {
   EXPECT_EQ(count(RejectReason::Stale), 1u);
 }
 
-// The next run of a lockstep source, or a replay started over, begins at an earlier time:
-// once every aircraft of the last run has gone, its samples are not stale.
-TEST_F(PictureTest, AnEmptiedPictureForgetsItsTimeSoASourceMayStartOver) {
-  ASSERT_FALSE(picture.offer(sample("A", 380.0), now));
-  ASSERT_FALSE(picture.offer(sample("B", 380.0), now));
-  picture.remove("A");
-  EXPECT_EQ(picture.offer(sample("C", 0.0), now), RejectReason::Stale);  // B still holds 380 s
-  picture.remove("B");
-  EXPECT_FALSE(picture.offer(sample("A", 0.0), now));
-  EXPECT_EQ(picture.take_frame({"A"}, 0.0).size(), 1u);
-  // Emptied by silence (take_active forgets silent aircraft) works the same way.
-  ASSERT_FALSE(picture.offer(sample("A", 400.0), now));
-  EXPECT_TRUE(picture.take_active(now + 30s, 1s).empty());
-  EXPECT_FALSE(picture.offer(sample("D", 10.0), now + 30s));
+// The next run of a source (a new writer) may begin at an earlier time: its samples are
+// stale against the clock the last run set while that run's writer is live, and set the
+// clock once it is silent (source_clock.hpp), whatever is left in the picture.
+TEST_F(PictureTest, ASourceThatStartsOverSetsTheClockOnceTheLastRunIsSilent) {
+  dds::StateMessage a = sample("A", 380.0);
+  a.writer = "run1";
+  ASSERT_FALSE(picture.offer(a, now));
+  dds::StateMessage c = sample("C", 0.0);
+  c.writer = "run2";
+  EXPECT_EQ(picture.offer(c, now), RejectReason::Stale);  // run 1 is live
+  // Run 1 silent for longer than the staleness limit (20 s at rate 1): run 2 sets the clock.
+  c.time_s = 21.0;
+  EXPECT_FALSE(picture.offer(c, now + 21s));
   EXPECT_EQ(count(RejectReason::Stale), 1u);
+  EXPECT_NEAR(*picture.clock_now_s(now + 21s), 21.0, 1e-6);
 }
 
 // A lockstep source killed before it disposed of its aircraft (SIGKILL) leaves them behind,

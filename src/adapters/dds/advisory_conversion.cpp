@@ -11,9 +11,14 @@ namespace tma::dds {
 
 namespace {
 
+/// A value the IDL declares in [0, 1] (throttle, cost terms): clamped there, NaN as 0 (the
+/// worst), so no reader ever sees one outside (a departure above its target altitude made
+/// costs.altitude slightly negative, issue 22).
+double unit_interval(double v) { return v >= 0.0 ? std::min(v, 1.0) : 0.0; }
+
 tma_idl::PlanControl to_idl_control(const Control& c, double thrust_n) {
   tma_idl::PlanControl p;
-  p.throttle(c.throttle);
+  p.throttle(unit_interval(c.throttle));
   p.thrust_n(thrust_n);
   p.bank_rad(c.bank_rad);
   p.climb_rad(c.climb_rad);
@@ -78,13 +83,13 @@ tma_idl::Advisory to_idl(const AdvisoryMessage& m) {
     p.mass_kg(s.state.mass_kg);
     a.trajectory().push_back(p);
   }
-  a.costs().total(m.costs.total);
-  a.costs().bearing(m.costs.bearing);
-  a.costs().fuel(m.costs.fuel);
-  a.costs().altitude(m.costs.altitude);
-  a.costs().speed(m.costs.speed);
-  a.costs().heading(m.costs.heading);
-  a.costs().descent(m.costs.descent);
+  a.costs().total(unit_interval(m.costs.total));
+  a.costs().bearing(unit_interval(m.costs.bearing));
+  a.costs().fuel(unit_interval(m.costs.fuel));
+  a.costs().altitude(unit_interval(m.costs.altitude));
+  a.costs().speed(unit_interval(m.costs.speed));
+  a.costs().heading(unit_interval(m.costs.heading));
+  a.costs().descent(unit_interval(m.costs.descent));
   a.flags().predicted_conflict(m.flags.predicted_conflict);
   a.flags().no_feasible_plan(m.flags.no_feasible_plan);
   a.flags().fallback(m.flags.fallback);

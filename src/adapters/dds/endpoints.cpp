@@ -47,6 +47,22 @@ template <> struct Traits<StateMessage> {
   static Idl key_sample(const std::string& id) { Idl s; s.id(id); return s; }
 };
 
+/// The writer of a sample as the picture's source id: the publication handle (the writer's
+/// GUID) in hex.
+std::string writer_id(const fdds::InstanceHandle_t& h) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string s;
+  for (std::size_t i = 0; i < 16; ++i) {
+    const auto b = static_cast<unsigned>(h.value[i]);
+    s += kHex[(b >> 4) & 0xf];
+    s += kHex[b & 0xf];
+  }
+  return s;
+}
+
+template <class Message> void stamp_writer(Message&, const std::string&) {}
+inline void stamp_writer(StateMessage& m, const std::string& writer) { m.writer = writer; }
+
 template <> struct Traits<AdvisoryMessage> {
   using Idl = tma_idl::Advisory;
   using PubSub = tma_idl::AdvisoryPubSubType;
@@ -193,9 +209,17 @@ struct Reader<Message>::Impl {
   /// Instance handle -> id, learnt from valid samples: Fast DDS 2.9 has no get_key_value, and
   /// a disposal arrives as an invalid sample carrying only the handle.
   std::map<fdds::InstanceHandle_t, std::string> ids;
+  fdds::Topic* topic = nullptr;
+  fdds::DataReaderQos qos;
+  bool recycle_when_full = false;
+  std::size_t recycle_at = 0;  ///< instances held when the reader is recreated
+  std::uint32_t refused = 0, lost = 0;  ///< over recreations
+  std::uint32_t refused_base = 0, lost_base = 0;  ///< totals of the readers before this one
 
   void run();
   void take_all();
+  bool create_reader();
+  void recycle(fdds::WaitSet& waitset, const char* why);
   std::string id_of(const fdds::InstanceHandle_t& h) const {
     const auto it = ids.find(h);
     return it == ids.end() ? std::string() : it->second;
@@ -229,7 +253,56 @@ void Reader<Message>::Impl::run() {
       reader->get_requested_deadline_missed_status(s);
       if (handlers.on_deadline_missed) handlers.on_deadline_missed(id_of(s.last_instance_handle));
     }
+    bool full = false;
+    if (changes.is_active(fdds::StatusMask::sample_rejected()) || changes.is_active(fdds::StatusMask::sample_lost())) {
+      fdds::SampleRejectedStatus r;
+      reader->get_sample_rejected_status(r);
+      fdds::SampleLostStatus l;
+      reader->get_sample_lost_status(l);
+      refused = refused_base + r.total_count;
+      lost = lost_base + static_cast<std::uint32_t>(std::max(0, l.total_count));
+      full = r.last_reason == fdds::REJECTED_BY_INSTANCES_LIMIT;
+      const char* what = r.last_reason == fdds::REJECTED_BY_INSTANCES_LIMIT ? "refused: instance limit"
+                         : r.last_reason == fdds::REJECTED_BY_SAMPLES_LIMIT ? "refused: sample limit"
+                         : r.last_reason == fdds::REJECTED_BY_SAMPLES_PER_INSTANCE_LIMIT ? "refused: samples per instance"
+                                                                                         : "lost";
+      if (handlers.on_refused) handlers.on_refused(refused, lost, what);
+    }
     if (changes.is_active(fdds::StatusMask::data_available())) take_all();
+    if (recycle_when_full && (full || ids.size() >= recycle_at)) recycle(waitset, full ? "refused a sample" : "nearly full");
+  }
+}
+
+template <class Message>
+bool Reader<Message>::Impl::create_reader() {
+  // No listener: every status is served by the WaitSet thread.
+  reader = subscriber->create_datareader(topic, qos, nullptr, fdds::StatusMask::none());
+  if (reader == nullptr) return false;
+  reader->get_statuscondition().set_enabled_statuses(
+      fdds::StatusMask::data_available() << fdds::StatusMask::liveliness_changed()
+      << fdds::StatusMask::requested_deadline_missed() << fdds::StatusMask::subscription_matched()
+      << fdds::StatusMask::sample_rejected() << fdds::StatusMask::sample_lost());
+  return true;
+}
+
+template <class Message>
+void Reader<Message>::Impl::recycle(fdds::WaitSet& waitset, const char* why) {
+  take_all();  // what is in the history now is delivered first
+  waitset.detach_condition(reader->get_statuscondition());
+  subscriber->delete_datareader(reader);
+  reader = nullptr;
+  refused_base = refused;
+  lost_base = lost;
+  const std::size_t held = ids.size();
+  ids.clear();
+  qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  if (!create_reader()) {
+    if (handlers.on_refused) handlers.on_refused(refused, lost, "reader could not be recreated: no more samples");
+    return;
+  }
+  waitset.attach_condition(reader->get_statuscondition());
+  if (handlers.on_refused) {
+    handlers.on_refused(refused, lost, std::string("reader recreated (") + why + ", " + std::to_string(held) + " instances)");
   }
 }
 
@@ -241,7 +314,13 @@ void Reader<Message>::Impl::take_all() {
   while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
     if (info.valid_data) {
       if (T::keyed) ids[info.instance_handle] = T::id_of(sample);
-      if (handlers.on_sample) handlers.on_sample(from_idl(sample));
+      if (handlers.on_sample) {
+        Message m = from_idl(sample);
+        stamp_writer(m, writer_id(info.publication_handle));
+        handlers.on_sample(std::move(m));
+      }
+    } else if (info.instance_state == fdds::NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) {
+      ids.erase(info.instance_handle);  // its writers left (Fast DDS frees the instance)
     } else if (info.instance_state == fdds::NOT_ALIVE_DISPOSED_INSTANCE_STATE) {
       const auto it = ids.find(info.instance_handle);
       if (it == ids.end()) continue;
@@ -269,15 +348,14 @@ Reader<Message>::Reader(Domain& domain, const std::string& topic, const Endpoint
     throw std::runtime_error(d.qos_file + ": no data_reader profile '" + qos.profile + "'");
   }
   apply(qos, rq);
-  // No listener: every status is served by the WaitSet thread.
-  impl_->reader = impl_->subscriber->create_datareader(t, rq, nullptr, fdds::StatusMask::none());
-  if (impl_->reader == nullptr) {
+  impl_->topic = t;
+  impl_->qos = rq;
+  impl_->recycle_when_full = qos.recycle_when_full && T::keyed && rq.resource_limits().max_instances > 0;
+  impl_->recycle_at = static_cast<std::size_t>(std::max(1, rq.resource_limits().max_instances * 3 / 4));
+  if (!impl_->create_reader()) {
     d.participant->delete_subscriber(impl_->subscriber);
     throw std::runtime_error("dds: cannot create a reader on '" + topic + "' with profile '" + qos.profile + "'");
   }
-  impl_->reader->get_statuscondition().set_enabled_statuses(
-      fdds::StatusMask::data_available() << fdds::StatusMask::liveliness_changed()
-      << fdds::StatusMask::requested_deadline_missed() << fdds::StatusMask::subscription_matched());
   impl_->thread = std::thread([impl = impl_.get()] { impl->run(); });
 }
 

@@ -8,6 +8,7 @@
 /// because it depends on the update interval and the clock rate (SPEC "accelerated clocks":
 /// scaled by 1/K), which XML cannot express.
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -21,6 +22,14 @@ namespace tma::dds {
 struct EndpointQos {
   std::string profile;               ///< data_writer / data_reader profile name in the QoS file
   std::optional<double> deadline_s;  ///< per-instance Deadline period; empty keeps the profile's
+  /// Readers of keyed topics: recreate the data reader (VOLATILE) when it holds 3/4 of its
+  /// max_instances or refuses a sample for its instance limit. Fast DDS 2.9 has no limit of
+  /// instances per writer on a reader and never frees the instance of a live writer that
+  /// does not unregister it, so one writer that floods new keys would fill the reader for
+  /// good and every new real aircraft would be refused. A recreated reader starts empty
+  /// (the flood's history is not sent again to a VOLATILE reader); well-behaved sources are
+  /// heard again at their next sample.
+  bool recycle_when_full = false;
 };
 
 /// Result of a write: false with the reason when the message exceeds the IDL bounds or
@@ -75,6 +84,9 @@ struct ReaderHandlers {
   std::function<void(int alive_writers)> on_liveliness;          ///< a writer appeared or died
   std::function<void(const std::string& id)> on_deadline_missed;  ///< per instance; id empty if unkeyed
   std::function<void(int matched_writers)> on_matched;
+  /// Samples Fast DDS refused (resource limits) or reported lost: totals since the reader
+  /// was created (over its recreations), and what happened last.
+  std::function<void(std::uint32_t refused_total, std::uint32_t lost_total, const std::string& what)> on_refused;
 };
 
 template <class Message>

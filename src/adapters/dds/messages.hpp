@@ -23,6 +23,8 @@ struct IdlBounds {
   static constexpr std::size_t backend_chars = 16;
   static constexpr std::size_t trajectory_steps = 32;  ///< = kMaxHorizon
   static constexpr std::size_t frame_aircraft = 64;    ///< = kMaxAircraft
+  static constexpr std::size_t source_chars = 32;
+  static constexpr std::size_t status_sources = 16;
 };
 
 enum class StateSource : int { Replay = 0, Simulation = 1, Live = 2 };
@@ -49,6 +51,8 @@ struct StateMessage {
   double vertical_rate_mps = 0;
   FlightIntent intent;
   StateSource source = StateSource::Simulation;
+  /// The DDS writer the sample came from (its GUID, hex), set by the reader; not written.
+  std::string writer;
 };
 
 /// End of a frame of states (idl/surveillance_frame.idl).
@@ -112,6 +116,21 @@ struct RejectionCounts {
   std::uint32_t stale = 0;
   std::uint32_t callsign_changed = 0;
   std::uint32_t malformed = 0;
+  std::uint32_t future = 0;
+  std::uint32_t source_limit = 0;
+  std::uint32_t other_source = 0;
+  std::uint32_t implausible = 0;
+};
+
+/// One state source (idl/service_status.idl SourceStatus).
+struct SourceStatusMessage {
+  std::string source;
+  std::uint32_t aircraft = 0;
+  std::uint32_t accepted = 0;
+  std::uint32_t rejected = 0;
+  std::uint32_t over_limit_rejected = 0;
+  std::uint32_t future = 0;
+  bool over_limit = false;
 };
 
 /// One update's health (idl/service_status.idl).
@@ -127,12 +146,20 @@ struct StatusMessage {
   std::string backend;
   int active_aircraft = 0;
   int advisories = 0;
+  int solved_advisories = 0;
   int fallback_advisories = 0;
+  int held_over_capacity = 0;
+  int unadvised_aircraft = 0;
   int infeasible_aircraft = 0;
   int predicted_conflicts = 0;
   int surrogate_aircraft = 0;
   std::uint32_t missed_ticks = 0;
   RejectionCounts rejected;
+  std::uint32_t dds_rejected_samples = 0;
+  std::uint32_t dds_lost_samples = 0;
+  int sources = 0;
+  int sources_over_limit = 0;
+  std::vector<SourceStatusMessage> source_status;  ///< at most IdlBounds::status_sources
 };
 
 } // namespace tma::dds

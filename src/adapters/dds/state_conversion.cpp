@@ -67,7 +67,10 @@ StateMessage from_idl(const tma_idl::AircraftState& s) {
   m.state.chi_rad = std::isnan(chi) ? compass_deg_to_chi(s.heading_deg()) : to_real(chi);
   m.state.mass_kg = to_real(s.mass_kg());
   m.vertical_rate_mps = s.vertical_rate_mps();
-  m.intent.desired_bearing_rad = compass_deg_to_chi(s.intent().exit_bearing_deg());
+  // NaN means "not known"; an infinite bearing is bad data and must stay visible as such
+  // (compass_deg_to_chi turns any non-finite value into NaN), so validation rejects it.
+  const double bearing_deg = s.intent().exit_bearing_deg();
+  m.intent.desired_bearing_rad = std::isinf(bearing_deg) ? static_cast<real>(bearing_deg) : compass_deg_to_chi(bearing_deg);
   m.intent.target_alt_m = to_real(s.intent().target_altitude_m());
   m.intent.target_tas_mps = to_real(s.intent().target_tas_mps());
   switch (s.source()) {
