@@ -204,12 +204,13 @@ std::vector<ActiveAircraft> AdvisoryService::controller_input(const std::vector<
 void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& heard, std::optional<SteadyTime> budget_end,
                              std::optional<SteadyTime> publish_by, bool new_run) {
   const SteadyTime started = steady_clock::now();
-  // Aircraft of a source over its limits are not advised (source_book.hpp): they never take
-  // the optimiser's or the network's time from the aircraft of sources within theirs.
+  // Aircraft of a source over its limits or on probation are not advised (source_book.hpp):
+  // they never take the optimiser's or the network's time from the aircraft of sources
+  // within theirs.
   std::vector<Track> all_tracks;
   all_tracks.reserve(heard.size());
   for (const Track& t : heard) {
-    if (!t.source_over_limit) all_tracks.push_back(t);
+    if (!t.source_over_limit && !t.source_on_probation) all_tracks.push_back(t);
   }
   const int unadvised = static_cast<int>(heard.size() - all_tracks.size());
   // The problem holds at most kMaxAircraft; the rest get hold advisories (priority.hpp).
@@ -305,7 +306,7 @@ void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& heard, s
 }
 
 void AdvisoryService::fill_sources(dds::StatusMessage& status) const {
-  std::vector<SourceStats> sources = picture_->source_stats();
+  std::vector<SourceStats> sources = picture_->source_stats(steady_clock::now());
   status.sources = static_cast<int>(sources.size());
   status.sources_over_limit = static_cast<int>(picture_->sources_over_limit());
   // The IDL holds 16: the sources with the most rejections (the ones to look at) first.
@@ -315,7 +316,7 @@ void AdvisoryService::fill_sources(dds::StatusMessage& status) const {
   for (const SourceStats& s : sources) {
     status.source_status.push_back(dds::SourceStatusMessage{s.source.substr(0, dds::IdlBounds::source_chars), s.aircraft,
                                                             s.accepted, s.rejected, s.over_limit_rejected, s.future,
-                                                            s.over_limit});
+                                                            s.over_limit, s.on_probation});
   }
 }
 

@@ -31,10 +31,12 @@ ClockSettings read_clock(config::ConfigNode n) {
   return c;
 }
 
-SourceLimits read_source_limits(config::ConfigNode n) {
+SourceLimits read_source_limits(config::ConfigNode n, double interval_s) {
   SourceLimits l;
+  l.probation_s = n.number("probation_s", 3.0 * interval_s, 0.0, 3600.0);
   l.max_aircraft = static_cast<std::uint32_t>(n.integer("max_aircraft", l.max_aircraft, 1, 5000));
   l.new_ids_per_s = n.number("new_ids_per_s", l.new_ids_per_s, 0.001, 1000.0);
+  l.burst_ids = static_cast<std::uint32_t>(n.integer("burst_ids", l.burst_ids, 1, 5000));
   l.max_sources = static_cast<std::uint32_t>(n.integer("max_sources", l.max_sources, 1, 4096));
   n.finish();
   return l;
@@ -45,7 +47,7 @@ PictureSettings read_picture(config::ConfigNode n, double interval_s, double rat
   p.stale_after_s = n.number("stale_after_s", 2.0 * interval_s, 0.1, 3600.0);
   p.future_after_s = n.number("future_after_s", 2.0 * interval_s, 0.1, 3600.0);
   p.rate = rate;
-  p.sources = read_source_limits(n.child("sources"));
+  p.sources = read_source_limits(n.child("sources"), interval_s);
   n.finish();
   return p;
 }

@@ -1,11 +1,31 @@
 #include "source_book.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace tma::service {
 
 SourceBook::SourceBook(SourceLimits limits, double rate) : limits_(limits), rate_(rate) {}
+
+double SourceBook::tokens_at(const Source& s, Time at) const {
+  const double wall_s = std::chrono::duration<double>(at - s.refilled_at).count();
+  // Joining: its whole picture at once; after: bursts of burst_ids (what is left of the
+  // join allowance is cut to that).
+  const bool joining = at - s.first_heard < probation();
+  const double cap = joining ? limits_.max_aircraft : std::min(limits_.max_aircraft, limits_.burst_ids);
+  return std::min(s.tokens + wall_s * rate_ * limits_.new_ids_per_s, cap);
+}
+
+double SourceBook::recent_new_ids_at(const Source& s, Time at) const {
+  const double tau_s = std::chrono::duration<double>(probation()).count();
+  if (s.recent_new_ids == 0.0 || tau_s <= 0.0) return 0.0;
+  return s.recent_new_ids * std::exp(-std::chrono::duration<double>(at - s.recent_at).count() / tau_s);
+}
+
+std::chrono::nanoseconds SourceBook::probation() const {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(limits_.probation_s / rate_));
+}
 
 SourceBook::Source& SourceBook::source(const std::string& id, Time at) {
   auto [it, added] = sources_.try_emplace(id);
@@ -14,6 +34,8 @@ SourceBook::Source& SourceBook::source(const std::string& id, Time at) {
     it->second.tokens = limits_.max_aircraft;  // the burst: a source's whole picture at once
     it->second.refilled_at = at;
     it->second.last_heard = at;
+    it->second.first_heard = at;
+    if (!first_heard_) first_heard_ = at;
   }
   return it->second;
 }
@@ -24,8 +46,7 @@ std::optional<std::string> SourceBook::admit_new_id(const std::string& id, Time 
     return "more than " + std::to_string(limits_.max_sources) + " sources";
   }
   Source& s = source(id, at);
-  const double wall_s = std::chrono::duration<double>(at - s.refilled_at).count();
-  s.tokens = std::min<double>(limits_.max_aircraft, s.tokens + wall_s * rate_ * limits_.new_ids_per_s);
+  s.tokens = tokens_at(s, at);
   s.refilled_at = at;
   std::string why;
   if (s.stats.aircraft >= limits_.max_aircraft) {
@@ -44,6 +65,10 @@ std::optional<std::string> SourceBook::admit_new_id(const std::string& id, Time 
     return why;
   }
   s.tokens -= 1.0;
+  if (!heard_at_startup(s) || at - s.first_heard >= probation()) {
+    s.recent_new_ids = recent_new_ids_at(s, at) + 1.0;
+    s.recent_at = at;
+  }
   return std::nullopt;
 }
 
@@ -75,6 +100,14 @@ bool SourceBook::over_limit(const std::string& id) const {
   return it != sources_.end() && it->second.stats.over_limit;
 }
 
+bool SourceBook::on_probation(const std::string& id, Time now) const {
+  const auto it = sources_.find(id);
+  if (it == sources_.end()) return true;
+  const Source& s = it->second;
+  if (now - s.first_heard < probation() && !heard_at_startup(s)) return true;
+  return recent_new_ids_at(s, now) > 0.5 * std::min(limits_.max_aircraft, limits_.burst_ids);
+}
+
 bool SourceBook::silent_for(const std::string& id, Time now, std::chrono::nanoseconds d) const {
   const auto it = sources_.find(id);
   return it == sources_.end() || now - it->second.last_heard > d;
@@ -91,6 +124,12 @@ std::vector<SourceStats> SourceBook::stats() const {
   std::vector<SourceStats> v;
   v.reserve(sources_.size());
   for (const auto& [id, s] : sources_) v.push_back(s.stats);
+  return v;
+}
+
+std::vector<SourceStats> SourceBook::stats(Time now) const {
+  std::vector<SourceStats> v = stats();
+  for (SourceStats& s : v) s.on_probation = on_probation(s.source, now);
   return v;
 }
 

@@ -1,13 +1,24 @@
 #pragma once
 /// @file source_book.hpp
 /// @brief Per-source accounting of the traffic picture (issue 22): a source is one DDS writer
-/// (its GUID, as a plain string from src/adapters/dds). Each source may hold at most
-/// `max_aircraft` aircraft and bring new ids at `new_ids_per_s` (source seconds) with a burst
-/// of `max_aircraft` (a source's whole picture arrives at once when the service starts); the
-/// excess is rejected and counted. A source that exceeded a limit once is over its limit from
-/// then on, until it leaves (silent, forgotten): its aircraft are not advised and never take
-/// the place of aircraft of sources within their limits. Reported in the status and logged
-/// once per source.
+/// (its GUID, as a plain string from src/adapters/dds).
+///
+/// Limits. Each source may hold at most `max_aircraft` aircraft and bring new ids at
+/// `new_ids_per_s` (source seconds): its whole picture at once when it joins (up to
+/// max_aircraft within its first probation_s), then bursts of at most `burst_ids`. The
+/// excess is rejected and counted. A source that exceeded a limit once is over its limit
+/// from then on, until it leaves (silent, forgotten): its aircraft are not advised and never
+/// take the place of aircraft of sources within their limits. Reported in the status and
+/// logged once per source.
+///
+/// Probation. A source first heard later than probation_s / 10 after the first source (the
+/// sources the service starts into: a restarted service hears every live writer within
+/// that) is on probation for probation_s, and any source is on probation while its recent
+/// new ids (a count decaying with a time constant of probation_s; for a source heard at
+/// start-up, only those after its join) exceed half its burst (burst_ids, at most max_aircraft): its aircraft are heard but not
+/// advised. So a flood spread thin over many writers, each within its limits at first, is
+/// never trusted between its join and the moment it runs out of ids; a real feed that joins
+/// with 13 aircraft is trusted after probation_s, one with 100 after about three times that.
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -21,11 +32,16 @@ struct SourceLimits {
   /// Aircraft held per source. The busiest TMAs (London, New York) hold about 100 at once;
   /// 200 leaves room for a feed that covers two airports.
   std::uint32_t max_aircraft = 200;
-  /// New ids per source second, sustained (after the burst of max_aircraft). The busiest
-  /// airports see one movement a minute per runway; 2 per second is far above any real feed.
-  double new_ids_per_s = 2.0;
+  /// New ids per source second, sustained (after the join). The busiest airports see about
+  /// one new aircraft a minute per runway; 0.5 per second (30 a minute) is far above any
+  /// real feed of one TMA.
+  double new_ids_per_s = 0.5;
+  /// New ids at once after a source's first probation_s (a departure bank, a feed's hiccup).
+  std::uint32_t burst_ids = 10;
   /// Sources held at once (beyond, a new source's samples are rejected).
   std::uint32_t max_sources = 256;
+  /// Source seconds a source joining later is on probation (default: three update intervals).
+  double probation_s = 30.0;
 };
 
 /// What the status says of one source.
@@ -37,6 +53,7 @@ struct SourceStats {
   std::uint32_t over_limit_rejected = 0;  ///< of them, for a limit
   std::uint32_t future = 0;         ///< of them, ahead of the service's clock
   bool over_limit = false;
+  bool on_probation = false;
 };
 
 class SourceBook {
@@ -56,25 +73,37 @@ class SourceBook {
   void accepted(const std::string& source, Time at);
   void rejected(const std::string& source, Time at, bool for_limit, bool future);
   bool over_limit(const std::string& source) const;
+  /// On probation at `now` (see above); a source not known is.
+  bool on_probation(const std::string& source, Time now) const;
   bool silent_for(const std::string& source, Time now, std::chrono::nanoseconds d) const;
 
   /// Forgets sources that hold no aircraft and were silent longer than `older_than`.
   void forget_silent(Time now, std::chrono::nanoseconds older_than);
   std::vector<SourceStats> stats() const;
+  std::vector<SourceStats> stats(Time now) const;  ///< with on_probation at `now`
   std::uint32_t over_limit_sources() const;
 
  private:
   struct Source {
     SourceStats stats;
-    double tokens = 0;  ///< new ids it may bring now
+    double tokens = 0;  ///< new ids it may bring at refilled_at
     Time refilled_at;
     Time last_heard;
+    Time first_heard;
+    double recent_new_ids = 0;  ///< decaying count at recent_at
+    Time recent_at;
   };
   Source& source(const std::string& id, Time at);
+  std::chrono::nanoseconds probation() const;  ///< in wall time
+  /// Its tokens at `at` (refilled at the rate, capped: max_aircraft while joining, then burst_ids).
+  double tokens_at(const Source& s, Time at) const;
+  double recent_new_ids_at(const Source& s, Time at) const;
+  bool heard_at_startup(const Source& s) const { return s.first_heard - *first_heard_ <= probation() / 10; }
 
   SourceLimits limits_;
   double rate_;
   std::map<std::string, Source> sources_;
+  std::optional<Time> first_heard_;  ///< the first source ever: start of the start-up window
 };
 
 }  // namespace tma::service

@@ -204,6 +204,7 @@ std::vector<Track> TrafficPicture::take_active(SteadyTime now, std::chrono::nano
     if (silence <= max_silence) {
       out.push_back(it->second);
       out.back().source_over_limit = book_.over_limit(it->second.source);
+      out.back().source_on_probation = book_.on_probation(it->second.source, now);
       it->second.rejected_since_taken = false;
     }
     ++it;
@@ -254,9 +255,9 @@ std::size_t TrafficPicture::size() const {
   return tracks_.size();
 }
 
-std::vector<SourceStats> TrafficPicture::source_stats() const {
+std::vector<SourceStats> TrafficPicture::source_stats(SteadyTime now) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return book_.stats();
+  return book_.stats(now);
 }
 
 std::uint32_t TrafficPicture::sources_over_limit() const {

@@ -74,6 +74,7 @@ struct Track {
   SteadyTime received_at;
   bool rejected_since_taken = false; ///< a sample was rejected since the last update took it
   bool source_over_limit = false;    ///< set by take_active/take_frame: its source is over a limit
+  bool source_on_probation = false;  ///< set by take_active: its source joined late and is on probation
 };
 
 class TrafficPicture {
@@ -124,7 +125,7 @@ class TrafficPicture {
   /// Rejections since start, indexed by RejectReason.
   std::array<std::uint32_t, kRejectReasons> rejections() const;
   std::size_t size() const;
-  std::vector<SourceStats> source_stats() const;
+  std::vector<SourceStats> source_stats(SteadyTime now) const;
   std::uint32_t sources_over_limit() const;
 
   /// Rejections logged per aircraft at most this many (id, reason) pairs; beyond, they are

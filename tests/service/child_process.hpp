@@ -59,6 +59,7 @@ class ChildProcess {
   ChildProcess& operator=(const ChildProcess&) = delete;
 
   void signal(int sig) { ::kill(pid_, sig); }
+  pid_t pid() const { return pid_; }
 
   /// The exit code (128 + signal when killed), or none if still running after `timeout`.
   std::optional<int> wait_for_exit(std::chrono::milliseconds timeout) {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "service/aircraft_types.hpp"
 #include "service/log_text.hpp"
@@ -76,7 +77,7 @@ TEST_F(SourcesTest, ASourceWhoseClockRunsAnHourAheadIsFutureAndOthersStayFresh) 
   }
   EXPECT_EQ(count(RejectReason::Future), 39u);
   EXPECT_EQ(count(RejectReason::Stale), 0u);
-  const std::vector<SourceStats> stats = picture.source_stats();
+  const std::vector<SourceStats> stats = picture.source_stats(t0 + 40s);
   ASSERT_EQ(stats.size(), 2u);
   EXPECT_EQ(stats[0].source, "ahead");
   EXPECT_EQ(stats[0].future, 39u);
@@ -183,6 +184,31 @@ TEST_F(SourcesTest, ATrackFirstSeenWithoutACallsignTakesTheFirstItGetsOnce) {
   m.callsign = "";  // not transmitted this time: accepted, the track keeps BAW12
   ASSERT_FALSE(picture.offer(m, t0 + 2s));
   EXPECT_EQ(picture.take_active(t0 + 2s, 2s).at(0).callsign, "BAW12");
+}
+
+// Sources heard at start-up (within probation_s / 10) are trusted at once; one that joins
+// later is on probation for probation_s (30 s source time: 3 s wall at rate 10): heard, not
+// advised; so is a source bringing new ids faster than a real feed.
+TEST_F(SourcesTest, ASourceJoiningLaterIsOnProbationForAWhile) {
+  plant_cycle(0);
+  ASSERT_FALSE(picture.offer(sample("P9", 0.0, "early"), t0 + 200ms));  // within the start-up window
+  ASSERT_FALSE(picture.offer(sample("L0", 30.0, "late"), t0 + 3s));
+  const auto probation = [&](SteadyTime now) {
+    std::map<std::string, bool> p;
+    for (const Track& t : picture.take_active(now, 10s)) p[t.source] = t.source_on_probation;
+    return p;
+  };
+  std::map<std::string, bool> p = probation(t0 + 3s);
+  EXPECT_FALSE(p["plant"]);
+  EXPECT_FALSE(p["early"]);
+  EXPECT_TRUE(p["late"]);
+  EXPECT_FALSE(probation(t0 + 6500ms)["late"]);
+  // 'early', trusted, then brings 4 new ids in a second (its limits allow 5 at once).
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_FALSE(picture.offer(sample("E" + std::to_string(i), 60.0, "early"), t0 + 6s + i * 100ms));
+  }
+  EXPECT_TRUE(probation(t0 + 6600ms)["early"]);
+  EXPECT_FALSE(probation(t0 + 12s)["early"]);  // the count has decayed below half the burst
 }
 
 TEST(LogText, NonPrintableBytesAreEscaped) {

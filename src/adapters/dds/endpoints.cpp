@@ -10,6 +10,7 @@
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/core/status/StatusMask.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -217,7 +218,11 @@ struct Reader<Message>::Impl {
   std::uint32_t refused_base = 0, lost_base = 0;  ///< totals of the readers before this one
 
   void run();
+  /// Takes what the history holds, in batches; stops when the reader must be recreated, or,
+  /// while `draining`, after kDrainBatches.
   void take_all();
+  bool draining = false;
+  static constexpr int kDrainBatches = 64;
   bool create_reader();
   void recycle(fdds::WaitSet& waitset, const char* why);
   std::string id_of(const fdds::InstanceHandle_t& h) const {
@@ -287,7 +292,11 @@ bool Reader<Message>::Impl::create_reader() {
 
 template <class Message>
 void Reader<Message>::Impl::recycle(fdds::WaitSet& waitset, const char* why) {
-  take_all();  // what is in the history now is delivered first
+  // What the history holds now is delivered first (the well-behaved sources' latest
+  // samples among it), bounded: a flood goes on arriving meanwhile.
+  draining = true;
+  take_all();
+  draining = false;
   waitset.detach_condition(reader->get_statuscondition());
   subscriber->delete_datareader(reader);
   reader = nullptr;
@@ -309,25 +318,37 @@ void Reader<Message>::Impl::recycle(fdds::WaitSet& waitset, const char* why) {
 template <class Message>
 void Reader<Message>::Impl::take_all() {
   using T = Traits<Message>;
-  typename T::Idl sample;
-  fdds::SampleInfo info;
-  while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-    if (info.valid_data) {
-      if (T::keyed) ids[info.instance_handle] = T::id_of(sample);
-      if (handlers.on_sample) {
-        Message m = from_idl(sample);
-        stamp_writer(m, writer_id(info.publication_handle));
-        handlers.on_sample(std::move(m));
+  // Taken in loaned batches: each take_next_sample call walks the history's instances from
+  // the first, so one at a time it is quadratic in the instances held, and a flood of ids
+  // (issue 22) held up every source's samples for seconds behind it.
+  constexpr std::int32_t kBatch = 256;
+  fdds::LoanableSequence<typename T::Idl> samples;
+  fdds::SampleInfoSeq infos;
+  // A reader to recreate stops taking at once (recycle_when_full).
+  const auto must_recycle = [this] { return recycle_when_full && ids.size() >= recycle_at; };
+  for (int batch = 0; (draining ? batch < kDrainBatches : !must_recycle()) &&
+                      reader->take(samples, infos, kBatch) == ReturnCode_t::RETCODE_OK;
+       ++batch) {
+    for (fdds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+      const fdds::SampleInfo& info = infos[i];
+      if (info.valid_data) {
+        if (T::keyed) ids[info.instance_handle] = T::id_of(samples[i]);
+        if (handlers.on_sample) {
+          Message m = from_idl(samples[i]);
+          stamp_writer(m, writer_id(info.publication_handle));
+          handlers.on_sample(std::move(m));
+        }
+      } else if (info.instance_state == fdds::NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) {
+        ids.erase(info.instance_handle);  // its writers left (Fast DDS frees the instance)
+      } else if (info.instance_state == fdds::NOT_ALIVE_DISPOSED_INSTANCE_STATE) {
+        const auto it = ids.find(info.instance_handle);
+        if (it == ids.end()) continue;
+        const std::string id = it->second;
+        ids.erase(it);
+        if (handlers.on_disposed) handlers.on_disposed(id);
       }
-    } else if (info.instance_state == fdds::NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) {
-      ids.erase(info.instance_handle);  // its writers left (Fast DDS frees the instance)
-    } else if (info.instance_state == fdds::NOT_ALIVE_DISPOSED_INSTANCE_STATE) {
-      const auto it = ids.find(info.instance_handle);
-      if (it == ids.end()) continue;
-      const std::string id = it->second;
-      ids.erase(it);
-      if (handlers.on_disposed) handlers.on_disposed(id);
     }
+    reader->return_loan(samples, infos);
   }
 }
 

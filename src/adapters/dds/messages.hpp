@@ -131,6 +131,7 @@ struct SourceStatusMessage {
   std::uint32_t over_limit_rejected = 0;
   std::uint32_t future = 0;
   bool over_limit = false;
+  bool on_probation = false;
 };
 
 /// One update's health (idl/service_status.idl).

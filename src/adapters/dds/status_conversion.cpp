@@ -66,6 +66,7 @@ tma_idl::ServiceStatus to_idl(const StatusMessage& m) {
     o.over_limit_rejected(src.over_limit_rejected);
     o.future(src.future);
     o.over_limit(src.over_limit);
+    o.on_probation(src.on_probation);
     s.source_status().push_back(o);
   }
   return s;
@@ -115,6 +116,7 @@ StatusMessage from_idl(const tma_idl::ServiceStatus& s) {
     src.over_limit_rejected = o.over_limit_rejected();
     src.future = o.future();
     src.over_limit = o.over_limit();
+    src.on_probation = o.on_probation();
     m.source_status.push_back(src);
   }
   return m;
