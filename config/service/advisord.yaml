@@ -13,7 +13,14 @@ clock:
   publish_fraction: 0.9   # not solved by 90 %: fallback advisories are published instead
   phase_fraction: 0.05    # first tick 5 % of an interval after the first sample
 picture:
-  stale_after_s: 20       # two intervals: older samples are rejected, silent aircraft dropped
+  stale_after_s: 20       # two intervals: samples further behind the service's clock are stale, silent aircraft dropped
+  future_after_s: 20      # two intervals: samples further ahead of the service's clock are rejected (future)
+  sources:                # per DDS writer (src/service/source_book.hpp)
+    max_aircraft: 200     # aircraft held at once; also what it may bring when it joins
+    new_ids_per_s: 0.5    # new ids per second after its join (30 a minute)
+    burst_ids: 10         # new ids at once after its join
+    max_sources: 256
+    probation_s: 30       # a source joining after start-up is heard but not advised this long
 dds:
   domain: 0
   qos_file: qos.xml

@@ -274,11 +274,9 @@ void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& heard, s
 
   status.service = config_.name.substr(0, dds::IdlBounds::id_chars);
   status.update = k;
-  // The service's clock in source time (not the newest sample: a sample from the future
-  // must not set it); before it knows one, the newest sample advised.
-  const std::optional<double> clock_s = picture_->clock_now_s(budget_end ? started : steady_clock::now());
+  // The newest sample advised (what a display pairs with its own ticks); a sample from the
+  // future is never among them (source_clock.hpp).
   for (const Track& t : all_tracks) status.picture_time_s = std::max(status.picture_time_s, t.time_s);
-  if (clock_s) status.picture_time_s = *clock_s;
   status.solve_ms = out ? out->result.solve_ms : duration<double, std::milli>(steady_clock::now() - started).count();
   status.budget_ms = budget_end ? duration<double, std::milli>(*budget_end - started).count() : 0.0;
   status.iterations = out ? out->result.iterations_done : 0;

@@ -222,7 +222,16 @@ TEST(DdsStatusConversion, RoundTrip) {
   m.predicted_conflicts = 2;
   m.surrogate_aircraft = 1;
   m.missed_ticks = 3;
-  m.rejected = RejectionCounts{1, 2, 3, 4, 5, 6};
+  m.rejected = RejectionCounts{1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+  m.solved_advisories = 0;
+  m.held_over_capacity = 4;
+  m.unadvised_aircraft = 200;
+  m.dds_rejected_samples = 11;
+  m.dds_lost_samples = 12;
+  m.sources = 2;
+  m.sources_over_limit = 1;
+  m.source_status.push_back(SourceStatusMessage{std::string(32, 'a'), 200, 300, 10000, 9800, 0, true, false});
+  m.source_status.push_back(SourceStatusMessage{"plant", 4, 80, 0, 0, 0, false, true});
   ASSERT_EQ(check_bounds(m), "");
   const StatusMessage b = from_idl(to_idl(m));
   EXPECT_EQ(b.service, m.service);
@@ -237,6 +246,45 @@ TEST(DdsStatusConversion, RoundTrip) {
   EXPECT_EQ(b.rejected.not_finite, 1u);
   EXPECT_EQ(b.rejected.callsign_changed, 5u);
   EXPECT_EQ(b.rejected.malformed, 6u);
+  EXPECT_EQ(b.rejected.future, 7u);
+  EXPECT_EQ(b.rejected.source_limit, 8u);
+  EXPECT_EQ(b.rejected.other_source, 9u);
+  EXPECT_EQ(b.rejected.implausible, 10u);
+  EXPECT_EQ(b.held_over_capacity, 4);
+  EXPECT_EQ(b.unadvised_aircraft, 200);
+  EXPECT_EQ(b.dds_rejected_samples, 11u);
+  EXPECT_EQ(b.dds_lost_samples, 12u);
+  EXPECT_EQ(b.sources, 2);
+  EXPECT_EQ(b.sources_over_limit, 1);
+  ASSERT_EQ(b.source_status.size(), 2u);
+  EXPECT_EQ(b.source_status[0].source, std::string(32, 'a'));
+  EXPECT_EQ(b.source_status[0].over_limit_rejected, 9800u);
+  EXPECT_TRUE(b.source_status[0].over_limit);
+  EXPECT_TRUE(b.source_status[1].on_probation);
+  m.source_status.resize(17);
+  EXPECT_NE(check_bounds(m), "");  // the IDL holds 16
+}
+
+// An infinite exit bearing stays infinite (it used to become NaN, "not known", before the
+// picture's check for it could see it); a NaN one is "not known".
+TEST(DdsStateConversion, AnInfiniteExitBearingStaysInfiniteForThePictureToReject) {
+  tma_idl::AircraftState s = to_idl(sample_state());
+  s.intent().exit_bearing_deg(std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isinf(from_idl(s).intent.desired_bearing_rad));
+  s.intent().exit_bearing_deg(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_TRUE(std::isnan(from_idl(s).intent.desired_bearing_rad));
+}
+
+TEST(DdsAdvisoryConversion, UnitValuesAreClampedIntoTheirIdlRange) {
+  AdvisoryMessage m;
+  m.id = "DEP1";
+  m.costs.altitude = -0.02f;  // a departure above its target altitude
+  m.costs.total = 1.5f;
+  m.costs.fuel = std::numeric_limits<real>::quiet_NaN();
+  const tma_idl::Advisory a = to_idl(m);
+  EXPECT_EQ(a.costs().altitude(), 0.0);
+  EXPECT_EQ(a.costs().total(), 1.0);
+  EXPECT_EQ(a.costs().fuel(), 0.0);
 }
 
 TEST(DdsFrameConversion, RoundTripKeepsTheOrder) {

@@ -23,6 +23,10 @@ TEST(ServiceConfig, TheShippedConfigLoads) {
   EXPECT_EQ(c.dds.qos_file, source("config/service/qos.xml"));
   EXPECT_EQ(c.dds.topics.advisories, "tma/advisories");
   EXPECT_DOUBLE_EQ(c.picture.stale_after_s, 20.0);
+  EXPECT_DOUBLE_EQ(c.picture.future_after_s, 20.0);
+  EXPECT_EQ(c.picture.sources.max_aircraft, 200u);
+  EXPECT_DOUBLE_EQ(c.picture.sources.new_ids_per_s, 0.5);
+  EXPECT_DOUBLE_EQ(c.picture.sources.probation_s, 30.0);
 }
 
 std::string write_temp(const std::string& name, const std::string& text) {
@@ -58,6 +62,23 @@ TEST(ServiceConfig, OutOfRangeAndInconsistentValuesAreRejected) {
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("clock.publish_fraction"), std::string::npos) << e.what();
   }
+}
+
+TEST(ServiceConfig, SourceLimitsOutOfRangeNameFileKeyAndRange) {
+  const std::string path = write_temp("svc_sources.yaml", base() + "picture: {sources: {max_aircraft: 0}}\n");
+  try {
+    load_service_config(path);
+    FAIL() << "no error";
+  } catch (const config::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find("picture.sources.max_aircraft"), std::string::npos) << what;
+    EXPECT_NE(what.find("5000"), std::string::npos) << what;  // the allowed range
+  }
+  // Without the keys: the defaults, with probation and the clock's tolerances from the interval.
+  const ServiceConfig c = load_service_config(write_temp("svc_defaults.yaml", base()));
+  EXPECT_DOUBLE_EQ(c.picture.sources.probation_s, 30.0);
+  EXPECT_EQ(c.picture.sources.burst_ids, 10u);
 }
 
 }  // namespace
