@@ -28,11 +28,14 @@ constexpr double kRate = 20.0;  // config/service/test/advisord.yaml and the pla
 
 struct Expected {
   std::string scenario;
+  std::string solver;  ///< for the service and the plant's model
   int landed = 0;
   int exited = 0;
 };
-const Expected kShort{source_path("config/service/test/short_mixed.yaml"), 2, 2};
-const Expected kWhole{source_path("config/scenarios/mixed.yaml"), 10, 10};
+const Expected kShort{source_path("config/service/test/short_mixed.yaml"), source_path("config/service/test/solver.yaml"), 2, 2};
+// The whole mixed scenario needs the test profile (config/solver/test.yaml) to land all ten
+// in real time; the DDS tests' smaller profile leaves four arrivals airborne at max_steps.
+const Expected kWhole{source_path("config/scenarios/mixed.yaml"), source_path("config/solver/test.yaml"), 10, 10};
 
 /// The service's clock in source time, as its status said it, carried on at the rate.
 struct ServiceClock {
@@ -81,9 +84,8 @@ Outcome run_with(int domain, const Expected& e, int hostile_writers, const Attac
   Outcome o;
   const auto started = Clock::now();
   Display display(domain);
-  auto advisord = start_advisord(domain, name + "_advisord");
-  auto plant = start_plant(domain, e.scenario, name + "_plant",
-                           {"--rate", "20", "--solver", source_path("config/service/test/solver.yaml")});
+  auto advisord = start_advisord(domain, name + "_advisord", {"--solver", e.solver});
+  auto plant = start_plant(domain, e.scenario, name + "_plant", {"--rate", "20", "--solver", e.solver});
   EXPECT_TRUE(display.status.wait_until(
       [](const auto& v) { return !v.empty() && v.back().active_aircraft > 0; }, 30s)) << advisord->output();
   ServiceClock clock{display.status.items().back().picture_time_s, Clock::now()};
