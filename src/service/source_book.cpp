@@ -28,14 +28,17 @@ std::chrono::nanoseconds SourceBook::probation() const {
 }
 
 SourceBook::Source& SourceBook::source(const std::string& id, Time at) {
+  const bool others_hold_aircraft =
+      std::any_of(sources_.begin(), sources_.end(), [](const auto& p) { return p.second.stats.aircraft > 0; });
   auto [it, added] = sources_.try_emplace(id);
   if (added) {
+    if (!first_heard_) first_heard_ = at;
+    it->second.trusted_at_join = at - *first_heard_ <= probation() / 10 || !others_hold_aircraft;
     it->second.stats.source = id;
     it->second.tokens = limits_.max_aircraft;  // the burst: a source's whole picture at once
     it->second.refilled_at = at;
     it->second.last_heard = at;
     it->second.first_heard = at;
-    if (!first_heard_) first_heard_ = at;
   }
   return it->second;
 }

@@ -13,7 +13,8 @@
 ///
 /// Probation. A source first heard later than probation_s / 10 after the first source (the
 /// sources the service starts into: a restarted service hears every live writer within
-/// that) is on probation for probation_s, and any source is on probation while its recent
+/// that), while another source holds aircraft (a feed restarted after its last run disposed
+/// of its aircraft is trusted at once), is on probation for probation_s, and any source is on probation while its recent
 /// new ids (a count decaying with a time constant of probation_s; for a source heard at
 /// start-up, only those after its join) exceed half its burst (burst_ids, at most max_aircraft): its aircraft are heard but not
 /// advised. So a flood spread thin over many writers, each within its limits at first, is
@@ -90,6 +91,7 @@ class SourceBook {
     Time refilled_at;
     Time last_heard;
     Time first_heard;
+    bool trusted_at_join = false;  ///< heard at start-up, or when no other source held aircraft
     double recent_new_ids = 0;  ///< decaying count at recent_at
     Time recent_at;
   };
@@ -98,7 +100,7 @@ class SourceBook {
   /// Its tokens at `at` (refilled at the rate, capped: max_aircraft while joining, then burst_ids).
   double tokens_at(const Source& s, Time at) const;
   double recent_new_ids_at(const Source& s, Time at) const;
-  bool heard_at_startup(const Source& s) const { return s.first_heard - *first_heard_ <= probation() / 10; }
+  bool heard_at_startup(const Source& s) const { return s.trusted_at_join; }
 
   SourceLimits limits_;
   double rate_;

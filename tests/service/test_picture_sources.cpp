@@ -211,6 +211,15 @@ TEST_F(SourcesTest, ASourceJoiningLaterIsOnProbationForAWhile) {
   EXPECT_FALSE(probation(t0 + 12s)["early"]);  // the count has decayed below half the burst
 }
 
+// A feed restarted (a new writer) after its last run disposed of every aircraft is the only
+// source with traffic: trusted at once, not put on probation.
+TEST_F(SourcesTest, ASourceJoiningAnEmptyPictureIsTrustedAtOnce) {
+  plant_cycle(0);
+  for (int i = 0; i < 3; ++i) picture.remove("P" + std::to_string(i));
+  ASSERT_FALSE(picture.offer(sample("P0", 50.0, "plant-run-2"), t0 + 5s));
+  EXPECT_FALSE(picture.take_active(t0 + 5s, 2s).at(0).source_on_probation);
+}
+
 TEST(LogText, NonPrintableBytesAreEscaped) {
   EXPECT_EQ(log_text("BAW12"), "BAW12");
   EXPECT_EQ(log_text("A\x1b[2J\n"), "A\\x1b[2J\\x0a");
