@@ -18,10 +18,11 @@
   The service's states reader is shared by every source, and Fast DDS 2.9 has no per-writer
   instance limit on a reader and never frees the instance of a live writer that does not
   unregister it: one writer flooding new ids (issue 22) filled the old 1,000 and every new
-  real aircraft was refused from then on. It now allows 8,192 instances, counts what Fast DDS
+  real aircraft was refused from then on. It now allows 16,384 instances, counts what Fast DDS
   refuses or loses (sample_rejected / sample_lost, in ServiceStatus), and is recreated, empty
-  and VOLATILE, when it holds 3/4 of that (src/adapters/dds/endpoints.hpp,
-  recycle_when_full), so it is never full for long; per-source limits on ids are the
+  and VOLATILE, when the service has taken samples of half that many (the rest is headroom
+  for samples not yet taken: a burst of 10,000 ids fits) or Fast DDS refused one
+  (src/adapters/dds/endpoints.hpp, recycle_when_full), so it is never full for long; per-source limits on ids are the
   service's (picture.sources in its config).
 
   Transport: UDPv4 only (Fast DDS's default UDP transport and default discovery, which work on
@@ -88,8 +89,8 @@
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>32768</max_samples>
-          <max_instances>8192</max_instances>
+          <max_samples>65536</max_samples>
+          <max_instances>16384</max_instances>
           <max_samples_per_instance>4</max_samples_per_instance>
           <allocated_samples>256</allocated_samples>
         </resourceLimitsQos>

@@ -1,6 +1,7 @@
 #include "source_clock.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -8,13 +9,16 @@ namespace tma::service {
 
 namespace {
 
-double median(std::vector<double> v) {
-  const std::size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(mid), v.end());
-  if (v.size() % 2 == 1) return v[mid];
-  const double upper = v[mid];
-  return 0.5 * (*std::max_element(v.begin(), v.begin() + static_cast<long>(mid)) + upper);
+/// Median of [first, last) (reorders it; the mean of the two middle values of an even count).
+double median(double* first, double* last) {
+  const std::ptrdiff_t n = last - first;
+  double* mid = first + n / 2;
+  std::nth_element(first, mid, last);
+  if (n % 2 == 1) return *mid;
+  return 0.5 * (*std::max_element(first, mid) + *mid);
 }
+
+double median(std::vector<double> v) { return median(v.data(), v.data() + v.size()); }
 
 }  // namespace
 
@@ -52,7 +56,10 @@ SourceClock::Verdict SourceClock::observe(const std::string& source, double time
   }
   s.offsets_s.push_back(time_s - scaled);
   if (s.offsets_s.size() > kOffsetWindow) s.offsets_s.pop_front();
-  s.offset_s = median(std::vector<double>(s.offsets_s.begin(), s.offsets_s.end()));
+  // On the stack: this runs for every sample, a flood's included.
+  std::array<double, kOffsetWindow> window{};
+  std::copy(s.offsets_s.begin(), s.offsets_s.end(), window.begin());
+  s.offset_s = median(window.data(), window.data() + s.offsets_s.size());
   s.last_heard = at;
   s.trusted = trusted;
   update_reference(at);

@@ -80,7 +80,7 @@ void TrafficPicture::reject(const dds::StateMessage& m, const Rejection& r, Stea
   const auto it = tracks_.find(m.id);
   if (it != tracks_.end() && it->second.source == m.writer) it->second.rejected_since_taken = true;
   // A source over its limit is logged once (on_source_over_limit), not once per id.
-  if (r.reason == RejectReason::SourceLimit || !on_rejection_) return;
+  if (r.reason == RejectReason::SourceLimit || book_.over_limit(m.writer) || !on_rejection_) return;
   if (logged_.size() >= kMaxLogged) {
     if (!log_full_noted_) on_rejection_(m.id, r.reason, "and further rejections: counted, not logged");
     log_full_noted_ = true;
@@ -106,6 +106,13 @@ std::optional<RejectReason> TrafficPicture::offer(const dds::StateMessage& m, St
 std::optional<RejectReason> TrafficPicture::offer_locked(const dds::StateMessage& m, SteadyTime received_at) {
   const auto it = tracks_.find(m.id);
   const Track* known = it == tracks_.end() ? nullptr : &it->second;
+  if (known == nullptr && book_.over_limit(m.writer)) {
+    // The flood's path, first and cheapest: the reader thread must keep up with it, or the
+    // well-behaved sources' samples queue behind it.
+    ++rejections_[static_cast<std::size_t>(RejectReason::SourceLimit)];
+    book_.rejected(m.writer, received_at, true, false);
+    return RejectReason::SourceLimit;
+  }
   std::optional<Rejection> r = check_sample_values(m, settings_.limits);
   std::optional<TypeInfo> type;
   if (!r && (known == nullptr || known->icao_type != m.icao_type)) type = type_of(m.icao_type);

@@ -144,7 +144,10 @@ void expect_traffic_unharmed(const Outcome& o, const Expected& e, const std::str
   // Solved for everyone in (nearly) every update: a solve that misses its deadline on a
   // loaded 2-core machine gives flagged fallbacks (ServiceRobustness tests those).
   EXPECT_GE(all_solved, with_traffic * 9 / 10) << all_solved << " of " << with_traffic;
-  std::cout << "plant: " << total << ", " << unadvised << " aircraft-steps unadvised; " << all_solved << " of "
+  std::smatch m;
+  const std::string printed =
+      std::regex_search(o.plant_output, m, std::regex("total: [^;]*; [^;]*; separation losses \\d+")) ? m[0].str() : "?";
+  std::cout << "plant: " << printed << ", " << unadvised << " aircraft-steps unadvised; " << all_solved << " of "
             << with_traffic << " updates solved for every aircraft; service peak RSS " << o.service_peak_rss_mib
             << " MiB; " << o.seconds << " s\n";
 }

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -218,13 +219,22 @@ struct Reader<Message>::Impl {
   std::uint32_t refused_base = 0, lost_base = 0;  ///< totals of the readers before this one
 
   void run();
-  /// Takes what the history holds, in batches; stops when the reader must be recreated, or,
-  /// while `draining`, after kDrainBatches.
-  void take_all();
-  bool draining = false;
+  /// Takes what `from` holds, in batches; stops when the reader must be recreated, or after
+  /// `max_batches` when it is given.
+  void take_all(fdds::DataReader* from, int max_batches = 0);
   static constexpr int kDrainBatches = 64;
   bool create_reader();
   void recycle(fdds::WaitSet& waitset, const char* why);
+  /// The reader being replaced (recycle): polled until the new one has matched its writers.
+  struct Retiring {
+    fdds::DataReader* reader;
+    std::chrono::steady_clock::time_point until;
+    int writers;
+  };
+  std::optional<Retiring> retiring;
+  static constexpr double kRetirePoll_s = 0.02;
+  static constexpr double kRetireAfter_s = 3.0;
+  void serve_retiring();
   std::string id_of(const fdds::InstanceHandle_t& h) const {
     const auto it = ids.find(h);
     return it == ids.end() ? std::string() : it->second;
@@ -238,8 +248,12 @@ void Reader<Message>::Impl::run() {
   waitset.attach_condition(stop);
   fdds::ConditionSeq active;
   for (;;) {
-    if (waitset.wait(active, eprosima::fastrtps::c_TimeInfinite) != ReturnCode_t::RETCODE_OK) continue;
+    // While a recreated reader is being matched, the old one is polled (kRetirePoll).
+    const eprosima::fastrtps::Duration_t wait = retiring ? seconds(kRetirePoll_s) : eprosima::fastrtps::c_TimeInfinite;
+    const ReturnCode_t woke = waitset.wait(active, wait);
     if (stop.get_trigger_value()) return;
+    if (retiring) serve_retiring();
+    if (woke != ReturnCode_t::RETCODE_OK) continue;
     // Every changed status is read, which resets it; otherwise the WaitSet would spin.
     const fdds::StatusMask changes = reader->get_status_changes();
     if (changes.is_active(fdds::StatusMask::subscription_matched())) {
@@ -273,8 +287,10 @@ void Reader<Message>::Impl::run() {
                                                                                          : "lost";
       if (handlers.on_refused) handlers.on_refused(refused, lost, what);
     }
-    if (changes.is_active(fdds::StatusMask::data_available())) take_all();
-    if (recycle_when_full && (full || ids.size() >= recycle_at)) recycle(waitset, full ? "refused a sample" : "nearly full");
+    if (changes.is_active(fdds::StatusMask::data_available())) take_all(reader);
+    if (recycle_when_full && !retiring && (full || ids.size() >= recycle_at)) {
+      recycle(waitset, full ? "refused a sample" : "nearly full");
+    }
   }
 }
 
@@ -292,31 +308,44 @@ bool Reader<Message>::Impl::create_reader() {
 
 template <class Message>
 void Reader<Message>::Impl::recycle(fdds::WaitSet& waitset, const char* why) {
-  // What the history holds now is delivered first (the well-behaved sources' latest
-  // samples among it), bounded: a flood goes on arriving meanwhile.
-  draining = true;
-  take_all();
-  draining = false;
-  waitset.detach_condition(reader->get_statuscondition());
-  subscriber->delete_datareader(reader);
-  reader = nullptr;
+  // Make before break: the new reader is created first and the old one is still taken from
+  // until the new one has matched every writer the old one had (or kRetireAfter_s): the
+  // writers discover a new reader through discovery, which took over a second under a
+  // flood, and meanwhile every source would be silent.
+  fdds::DataReader* old = reader;
+  const int writers = matched.load();
+  waitset.detach_condition(old->get_statuscondition());
   refused_base = refused;
   lost_base = lost;
   const std::size_t held = ids.size();
   ids.clear();
   qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
   if (!create_reader()) {
-    if (handlers.on_refused) handlers.on_refused(refused, lost, "reader could not be recreated: no more samples");
+    reader = old;  // keep the full one: better than none
+    waitset.attach_condition(reader->get_statuscondition());
+    if (handlers.on_refused) handlers.on_refused(refused, lost, "reader could not be recreated");
     return;
   }
+  matched = 0;
   waitset.attach_condition(reader->get_statuscondition());
+  retiring = Retiring{old, std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                                   std::chrono::duration<double>(kRetireAfter_s)),
+                      writers};
   if (handlers.on_refused) {
     handlers.on_refused(refused, lost, std::string("reader recreated (") + why + ", " + std::to_string(held) + " instances)");
   }
 }
 
 template <class Message>
-void Reader<Message>::Impl::take_all() {
+void Reader<Message>::Impl::serve_retiring() {
+  take_all(retiring->reader, kDrainBatches);
+  if (matched.load() < retiring->writers && std::chrono::steady_clock::now() < retiring->until) return;
+  subscriber->delete_datareader(retiring->reader);
+  retiring.reset();
+}
+
+template <class Message>
+void Reader<Message>::Impl::take_all(fdds::DataReader* from, int max_batches) {
   using T = Traits<Message>;
   // Taken in loaned batches: each take_next_sample call walks the history's instances from
   // the first, so one at a time it is quadratic in the instances held, and a flood of ids
@@ -326,8 +355,8 @@ void Reader<Message>::Impl::take_all() {
   fdds::SampleInfoSeq infos;
   // A reader to recreate stops taking at once (recycle_when_full).
   const auto must_recycle = [this] { return recycle_when_full && ids.size() >= recycle_at; };
-  for (int batch = 0; (draining ? batch < kDrainBatches : !must_recycle()) &&
-                      reader->take(samples, infos, kBatch) == ReturnCode_t::RETCODE_OK;
+  for (int batch = 0; (max_batches > 0 ? batch < max_batches : !must_recycle()) &&
+                      from->take(samples, infos, kBatch) == ReturnCode_t::RETCODE_OK;
        ++batch) {
     for (fdds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
       const fdds::SampleInfo& info = infos[i];
@@ -348,7 +377,7 @@ void Reader<Message>::Impl::take_all() {
         if (handlers.on_disposed) handlers.on_disposed(id);
       }
     }
-    reader->return_loan(samples, infos);
+    from->return_loan(samples, infos);
   }
 }
 
@@ -372,7 +401,7 @@ Reader<Message>::Reader(Domain& domain, const std::string& topic, const Endpoint
   impl_->topic = t;
   impl_->qos = rq;
   impl_->recycle_when_full = qos.recycle_when_full && T::keyed && rq.resource_limits().max_instances > 0;
-  impl_->recycle_at = static_cast<std::size_t>(std::max(1, rq.resource_limits().max_instances * 3 / 4));
+  impl_->recycle_at = static_cast<std::size_t>(std::max(1, rq.resource_limits().max_instances / 2));
   if (!impl_->create_reader()) {
     d.participant->delete_subscriber(impl_->subscriber);
     throw std::runtime_error("dds: cannot create a reader on '" + topic + "' with profile '" + qos.profile + "'");

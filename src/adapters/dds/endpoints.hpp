@@ -22,13 +22,15 @@ namespace tma::dds {
 struct EndpointQos {
   std::string profile;               ///< data_writer / data_reader profile name in the QoS file
   std::optional<double> deadline_s;  ///< per-instance Deadline period; empty keeps the profile's
-  /// Readers of keyed topics: recreate the data reader (VOLATILE) when it holds 3/4 of its
-  /// max_instances or refuses a sample for its instance limit. Fast DDS 2.9 has no limit of
+  /// Readers of keyed topics: recreate the data reader (VOLATILE) when samples of half its
+  /// max_instances were taken (the other half is headroom for samples not yet taken, which
+  /// count too) or it refuses a sample for its instance limit. Fast DDS 2.9 has no limit of
   /// instances per writer on a reader and never frees the instance of a live writer that
   /// does not unregister it, so one writer that floods new keys would fill the reader for
   /// good and every new real aircraft would be refused. A recreated reader starts empty
-  /// (the flood's history is not sent again to a VOLATILE reader); well-behaved sources are
-  /// heard again at their next sample.
+  /// (the flood's history is not sent again to a VOLATILE reader). Make before break: the
+  /// old reader is still taken from until the new one has matched its writers (discovery
+  /// took over a second under a flood), so no source falls silent meanwhile.
   bool recycle_when_full = false;
 };
 
