@@ -63,7 +63,11 @@ std::optional<Rejection> TrafficPicture::check_source(const dds::StateMessage& m
 }
 
 std::optional<Rejection> TrafficPicture::check_clock(const dds::StateMessage& m, SteadyTime at) {
-  const SourceClock::Verdict v = clock_.observe(m.writer, m.time_s, at, !book_.over_limit(m.writer));
+  // Only trusted sources vote on the clock: many sources on probation or over a limit, each
+  // a little behind, must not drag the reference until the real traffic looks 'future'.
+  // (A source's first sample, before the book knows it, votes: the first source sets the clock.)
+  const bool trusted = !book_.over_limit(m.writer) && !(book_.knows(m.writer) && book_.on_probation(m.writer, at));
+  const SourceClock::Verdict v = clock_.observe(m.writer, m.time_s, at, trusted);
   if (v == SourceClock::Verdict::Ok) return std::nullopt;
   const std::optional<double> now = clock_.now_s(at);
   std::ostringstream s;
