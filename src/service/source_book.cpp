@@ -88,10 +88,16 @@ void SourceBook::accepted(const std::string& id, Time at) {
   s.last_heard = at;
 }
 
-void SourceBook::rejected(const std::string& id, Time at, bool for_limit, bool future) {
+void SourceBook::rejected(const std::string& id, Time at, bool for_limit, bool future, bool new_id_off_clock) {
   if (!knows(id) && sources_.size() >= limits_.max_sources) return;  // counted in the totals only
   Source& src = source(id, at);
   src.last_heard = at;
+  // A new id rejected as stale or future counts as a new id for probation: a flood whose
+  // samples arrive late brings few accepted ids, and must not look like a quiet feed.
+  if (new_id_off_clock) {
+    src.recent_new_ids = recent_new_ids_at(src, at) + 1.0;
+    src.recent_at = at;
+  }
   SourceStats& s = src.stats;
   ++s.rejected;
   if (for_limit) ++s.over_limit_rejected;

@@ -14,8 +14,8 @@
 /// Probation. A source first heard later than probation_s / 10 after the first source (the
 /// sources the service starts into: a restarted service hears every live writer within
 /// that), while another source holds aircraft (a feed restarted after its last run disposed
-/// of its aircraft is trusted at once), is on probation for probation_s, and any source is on probation while its recent
-/// new ids (a count decaying with a time constant of probation_s; for a source heard at
+/// of its aircraft is trusted at once), is on probation for probation_s, and any source is
+/// on probation while its recent new ids, and new ids rejected as stale or future, (a count decaying with a time constant of probation_s; for a source heard at
 /// start-up, only those after its join) exceed half its burst (burst_ids, at most max_aircraft): its aircraft are heard but not
 /// advised. So a flood spread thin over many writers, each within its limits at first, is
 /// never trusted between its join and the moment it runs out of ids; a real feed that joins
@@ -72,7 +72,8 @@ class SourceBook {
 
   void held(const std::string& source, int delta);
   void accepted(const std::string& source, Time at);
-  void rejected(const std::string& source, Time at, bool for_limit, bool future);
+  /// `new_id_off_clock`: a sample of an id not held, rejected as stale or future.
+  void rejected(const std::string& source, Time at, bool for_limit, bool future, bool new_id_off_clock);
   bool over_limit(const std::string& source) const;
   /// On probation at `now` (see above); a source not known is.
   bool on_probation(const std::string& source, Time now) const;

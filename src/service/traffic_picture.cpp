@@ -80,8 +80,10 @@ std::optional<Rejection> TrafficPicture::check_clock(const dds::StateMessage& m,
 
 void TrafficPicture::reject(const dds::StateMessage& m, const Rejection& r, SteadyTime at) {
   ++rejections_[static_cast<std::size_t>(r.reason)];
-  book_.rejected(m.writer, at, r.reason == RejectReason::SourceLimit, r.reason == RejectReason::Future);
   const auto it = tracks_.find(m.id);
+  const bool off_clock = r.reason == RejectReason::Stale || r.reason == RejectReason::Future;
+  book_.rejected(m.writer, at, r.reason == RejectReason::SourceLimit, r.reason == RejectReason::Future,
+                 off_clock && it == tracks_.end());
   if (it != tracks_.end() && it->second.source == m.writer) it->second.rejected_since_taken = true;
   // A source over its limit is logged once (on_source_over_limit), not once per id.
   if (r.reason == RejectReason::SourceLimit || book_.over_limit(m.writer) || !on_rejection_) return;
@@ -114,7 +116,7 @@ std::optional<RejectReason> TrafficPicture::offer_locked(const dds::StateMessage
     // The flood's path, first and cheapest: the reader thread must keep up with it, or the
     // well-behaved sources' samples queue behind it.
     ++rejections_[static_cast<std::size_t>(RejectReason::SourceLimit)];
-    book_.rejected(m.writer, received_at, true, false);
+    book_.rejected(m.writer, received_at, true, false, false);
     return RejectReason::SourceLimit;
   }
   std::optional<Rejection> r = check_sample_values(m, settings_.limits);
