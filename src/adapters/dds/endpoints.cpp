@@ -4,12 +4,14 @@
 #include <atomic>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/core/status/StatusMask.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -46,6 +48,22 @@ template <> struct Traits<StateMessage> {
   static std::string id_of(const Idl& s) { return s.id().to_string(); }
   static Idl key_sample(const std::string& id) { Idl s; s.id(id); return s; }
 };
+
+/// The writer of a sample as the picture's source id: the publication handle (the writer's
+/// GUID) in hex.
+std::string writer_id(const fdds::InstanceHandle_t& h) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string s;
+  for (std::size_t i = 0; i < 16; ++i) {
+    const auto b = static_cast<unsigned>(h.value[i]);
+    s += kHex[(b >> 4) & 0xf];
+    s += kHex[b & 0xf];
+  }
+  return s;
+}
+
+template <class Message> void stamp_writer(Message&, const std::string&) {}
+inline void stamp_writer(StateMessage& m, const std::string& writer) { m.writer = writer; }
 
 template <> struct Traits<AdvisoryMessage> {
   using Idl = tma_idl::Advisory;
@@ -193,9 +211,30 @@ struct Reader<Message>::Impl {
   /// Instance handle -> id, learnt from valid samples: Fast DDS 2.9 has no get_key_value, and
   /// a disposal arrives as an invalid sample carrying only the handle.
   std::map<fdds::InstanceHandle_t, std::string> ids;
+  fdds::Topic* topic = nullptr;
+  fdds::DataReaderQos qos;
+  bool recycle_when_full = false;
+  std::size_t recycle_at = 0;  ///< instances held when the reader is recreated
+  std::uint32_t refused = 0, lost = 0;  ///< over recreations
+  std::uint32_t refused_base = 0, lost_base = 0;  ///< totals of the readers before this one
 
   void run();
-  void take_all();
+  /// Takes what `from` holds, in batches; stops when the reader must be recreated, or after
+  /// `max_batches` when it is given.
+  void take_all(fdds::DataReader* from, int max_batches = 0);
+  static constexpr int kDrainBatches = 64;
+  bool create_reader();
+  void recycle(fdds::WaitSet& waitset, const char* why);
+  /// The reader being replaced (recycle): polled until the new one has matched its writers.
+  struct Retiring {
+    fdds::DataReader* reader;
+    std::chrono::steady_clock::time_point until;
+    int writers;
+  };
+  std::optional<Retiring> retiring;
+  static constexpr double kRetirePoll_s = 0.02;
+  static constexpr double kRetireAfter_s = 3.0;
+  void serve_retiring();
   std::string id_of(const fdds::InstanceHandle_t& h) const {
     const auto it = ids.find(h);
     return it == ids.end() ? std::string() : it->second;
@@ -209,8 +248,12 @@ void Reader<Message>::Impl::run() {
   waitset.attach_condition(stop);
   fdds::ConditionSeq active;
   for (;;) {
-    if (waitset.wait(active, eprosima::fastrtps::c_TimeInfinite) != ReturnCode_t::RETCODE_OK) continue;
+    // While a recreated reader is being matched, the old one is polled (kRetirePoll).
+    const eprosima::fastrtps::Duration_t wait = retiring ? seconds(kRetirePoll_s) : eprosima::fastrtps::c_TimeInfinite;
+    const ReturnCode_t woke = waitset.wait(active, wait);
     if (stop.get_trigger_value()) return;
+    if (retiring) serve_retiring();
+    if (woke != ReturnCode_t::RETCODE_OK) continue;
     // Every changed status is read, which resets it; otherwise the WaitSet would spin.
     const fdds::StatusMask changes = reader->get_status_changes();
     if (changes.is_active(fdds::StatusMask::subscription_matched())) {
@@ -229,26 +272,112 @@ void Reader<Message>::Impl::run() {
       reader->get_requested_deadline_missed_status(s);
       if (handlers.on_deadline_missed) handlers.on_deadline_missed(id_of(s.last_instance_handle));
     }
-    if (changes.is_active(fdds::StatusMask::data_available())) take_all();
+    bool full = false;
+    if (changes.is_active(fdds::StatusMask::sample_rejected()) || changes.is_active(fdds::StatusMask::sample_lost())) {
+      fdds::SampleRejectedStatus r;
+      reader->get_sample_rejected_status(r);
+      fdds::SampleLostStatus l;
+      reader->get_sample_lost_status(l);
+      refused = refused_base + r.total_count;
+      lost = lost_base + static_cast<std::uint32_t>(std::max(0, l.total_count));
+      full = r.last_reason == fdds::REJECTED_BY_INSTANCES_LIMIT;
+      const char* what = r.last_reason == fdds::REJECTED_BY_INSTANCES_LIMIT ? "refused: instance limit"
+                         : r.last_reason == fdds::REJECTED_BY_SAMPLES_LIMIT ? "refused: sample limit"
+                         : r.last_reason == fdds::REJECTED_BY_SAMPLES_PER_INSTANCE_LIMIT ? "refused: samples per instance"
+                                                                                         : "lost";
+      if (handlers.on_refused) handlers.on_refused(refused, lost, what);
+    }
+    if (changes.is_active(fdds::StatusMask::data_available())) take_all(reader);
+    if (recycle_when_full && !retiring && (full || ids.size() >= recycle_at)) {
+      recycle(waitset, full ? "refused a sample" : "nearly full");
+    }
   }
 }
 
 template <class Message>
-void Reader<Message>::Impl::take_all() {
+bool Reader<Message>::Impl::create_reader() {
+  // No listener: every status is served by the WaitSet thread.
+  reader = subscriber->create_datareader(topic, qos, nullptr, fdds::StatusMask::none());
+  if (reader == nullptr) return false;
+  reader->get_statuscondition().set_enabled_statuses(
+      fdds::StatusMask::data_available() << fdds::StatusMask::liveliness_changed()
+      << fdds::StatusMask::requested_deadline_missed() << fdds::StatusMask::subscription_matched()
+      << fdds::StatusMask::sample_rejected() << fdds::StatusMask::sample_lost());
+  return true;
+}
+
+template <class Message>
+void Reader<Message>::Impl::recycle(fdds::WaitSet& waitset, const char* why) {
+  // Make before break: the new reader is created first and the old one is still taken from
+  // until the new one has matched every writer the old one had (or kRetireAfter_s): the
+  // writers discover a new reader through discovery, which took over a second under a
+  // flood, and meanwhile every source would be silent.
+  fdds::DataReader* old = reader;
+  const int writers = matched.load();
+  waitset.detach_condition(old->get_statuscondition());
+  refused_base = refused;
+  lost_base = lost;
+  const std::size_t held = ids.size();
+  ids.clear();
+  qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  if (!create_reader()) {
+    reader = old;  // keep the full one: better than none
+    waitset.attach_condition(reader->get_statuscondition());
+    if (handlers.on_refused) handlers.on_refused(refused, lost, "reader could not be recreated");
+    return;
+  }
+  matched = 0;
+  waitset.attach_condition(reader->get_statuscondition());
+  retiring = Retiring{old, std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                                   std::chrono::duration<double>(kRetireAfter_s)),
+                      writers};
+  if (handlers.on_refused) {
+    handlers.on_refused(refused, lost, std::string("reader recreated (") + why + ", " + std::to_string(held) + " instances)");
+  }
+}
+
+template <class Message>
+void Reader<Message>::Impl::serve_retiring() {
+  take_all(retiring->reader, kDrainBatches);
+  if (matched.load() < retiring->writers && std::chrono::steady_clock::now() < retiring->until) return;
+  subscriber->delete_datareader(retiring->reader);
+  retiring.reset();
+}
+
+template <class Message>
+void Reader<Message>::Impl::take_all(fdds::DataReader* from, int max_batches) {
   using T = Traits<Message>;
-  typename T::Idl sample;
-  fdds::SampleInfo info;
-  while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
-    if (info.valid_data) {
-      if (T::keyed) ids[info.instance_handle] = T::id_of(sample);
-      if (handlers.on_sample) handlers.on_sample(from_idl(sample));
-    } else if (info.instance_state == fdds::NOT_ALIVE_DISPOSED_INSTANCE_STATE) {
-      const auto it = ids.find(info.instance_handle);
-      if (it == ids.end()) continue;
-      const std::string id = it->second;
-      ids.erase(it);
-      if (handlers.on_disposed) handlers.on_disposed(id);
+  // Taken in loaned batches: each take_next_sample call walks the history's instances from
+  // the first, so one at a time it is quadratic in the instances held, and a flood of ids
+  // (issue 22) held up every source's samples for seconds behind it.
+  constexpr std::int32_t kBatch = 256;
+  fdds::LoanableSequence<typename T::Idl> samples;
+  fdds::SampleInfoSeq infos;
+  // A reader to recreate stops taking at once (recycle_when_full).
+  const auto must_recycle = [this] { return recycle_when_full && ids.size() >= recycle_at; };
+  for (int batch = 0; (max_batches > 0 ? batch < max_batches : !must_recycle()) &&
+                      from->take(samples, infos, kBatch) == ReturnCode_t::RETCODE_OK;
+       ++batch) {
+    for (fdds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+      const fdds::SampleInfo& info = infos[i];
+      if (info.valid_data) {
+        if (T::keyed) ids[info.instance_handle] = T::id_of(samples[i]);
+        if (handlers.on_sample) {
+          Message m = from_idl(samples[i]);
+          stamp_writer(m, writer_id(info.publication_handle));
+          handlers.on_sample(std::move(m));
+        }
+      } else if (info.instance_state == fdds::NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) {
+        ids.erase(info.instance_handle);  // its writers left (Fast DDS frees the instance)
+      } else if (info.instance_state == fdds::NOT_ALIVE_DISPOSED_INSTANCE_STATE) {
+        const auto it = ids.find(info.instance_handle);
+        if (it == ids.end()) continue;
+        const std::string id = it->second;
+        ids.erase(it);
+        if (handlers.on_disposed) handlers.on_disposed(id);
+      }
     }
+    from->return_loan(samples, infos);
   }
 }
 
@@ -269,15 +398,14 @@ Reader<Message>::Reader(Domain& domain, const std::string& topic, const Endpoint
     throw std::runtime_error(d.qos_file + ": no data_reader profile '" + qos.profile + "'");
   }
   apply(qos, rq);
-  // No listener: every status is served by the WaitSet thread.
-  impl_->reader = impl_->subscriber->create_datareader(t, rq, nullptr, fdds::StatusMask::none());
-  if (impl_->reader == nullptr) {
+  impl_->topic = t;
+  impl_->qos = rq;
+  impl_->recycle_when_full = qos.recycle_when_full && T::keyed && rq.resource_limits().max_instances > 0;
+  impl_->recycle_at = static_cast<std::size_t>(std::max(1, rq.resource_limits().max_instances / 2));
+  if (!impl_->create_reader()) {
     d.participant->delete_subscriber(impl_->subscriber);
     throw std::runtime_error("dds: cannot create a reader on '" + topic + "' with profile '" + qos.profile + "'");
   }
-  impl_->reader->get_statuscondition().set_enabled_statuses(
-      fdds::StatusMask::data_available() << fdds::StatusMask::liveliness_changed()
-      << fdds::StatusMask::requested_deadline_missed() << fdds::StatusMask::subscription_matched());
   impl_->thread = std::thread([impl = impl_.get()] { impl->run(); });
 }
 
