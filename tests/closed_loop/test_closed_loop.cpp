@@ -104,10 +104,13 @@ TEST(ClosedLoop, SameSeedSameTrajectoryWhateverTheThreadCount) {
 }
 
 // The committed mixed scenario (10 arrivals, 10 departures over 100 steps): every aircraft
-// lands or exits with no separation loss in the plant on at least 9 of 10 seeds (optimiser
-// and plant wind seeds both vary). Measured at commit "Plant: hold a departure": 10 of 10.
-TEST(ClosedLoop, MixedScenarioLandsAndExitsEveryAircraftOnNineOfTenSeeds) {
+// lands or exits with no separation loss in the plant on every one of 10 seeds (optimiser
+// and plant wind seeds both vary), and the runs take 150 steps on average (issue 15: the
+// report's standard scenario finishes in about 100; looping arrivals took 259). Measured
+// with the flyable test profile: 10 of 10, 123 to 164 steps, mean 142.
+TEST(ClosedLoop, MixedScenarioLandsAndExitsEveryAircraftOnEverySeed) {
   int successes = 0;
+  double steps = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     SimOptions o;
     o.scenario_path = config_path("scenarios/mixed.yaml");
@@ -118,11 +121,13 @@ TEST(ClosedLoop, MixedScenarioLandsAndExitsEveryAircraftOnNineOfTenSeeds) {
     const SimResult r = simulate(o, nullptr);
     const bool ok = r.landed == 10 && r.exited == 10 && r.failed == 0 && r.separation_losses == 0;
     successes += ok;
+    steps += r.steps_run;
     std::printf("seed %llu: %d landed, %d exited, %d failed, %d separation losses, fuel %.0f kg, %d steps\n",
                 static_cast<unsigned long long>(seed), r.landed, r.exited, r.failed, r.separation_losses,
                 r.total_fuel_kg, r.steps_run);
   }
-  EXPECT_GE(successes, 9);
+  EXPECT_EQ(successes, 10);
+  EXPECT_LE(steps / 10.0, 150.0);
 }
 
 }  // namespace
