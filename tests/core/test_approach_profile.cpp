@@ -28,7 +28,10 @@ TEST(ApproachProfile, GlideLevelGlide) {
   EXPECT_NEAR(p.gate_z_m, std::tan(3.0f * kDegToRad) * 10000.0f, 0.5f);
   EXPECT_NEAR(profile_height_m(p, 5000), std::tan(3.0f * kDegToRad) * 5000.0f, 0.5f);
   EXPECT_NEAR(profile_height_m(p, p.gate_m + 0.5f * p.decel_m), p.gate_z_m, 1e-3f);
-  EXPECT_NEAR(profile_height_m(p, p.gate_m + p.decel_m + 10000), p.gate_z_m + p.glide_tan * 10000, 0.5f);
+  EXPECT_NEAR(profile_height_m(p, p.gate_m + p.decel_m + 10000), p.gate_z_m + p.descent_tan * 10000, 0.5f);
+  // The idle descent of a clean A320 at 250 kt is shallower than 3 deg: 3 deg would speed it up.
+  EXPECT_GT(p.descent_tan, std::tan(1.5f * kDegToRad));
+  EXPECT_LT(p.descent_tan, p.glide_tan);
   EXPECT_NEAR(profile_tas_mps(p, p.gate_m + p.decel_m + 1000), 128.6f, 1e-3f);
   EXPECT_NEAR(profile_tas_mps(p, 3000), p.gate_tas_mps, 1e-3f);
 }

@@ -9,9 +9,33 @@ smc:
   seed: 1
   warm_start: true
   warm_start_fraction: 0.1
+  hold_initial_controls: true
 mpc:
   horizon: 6
   dt_s: 10
 model:
+  # Flyable plans (issue 15). solver/report.yaml keeps the report's formulation.
+  # - Guidance that lands: the intercept field joins the runway axis outside the landing
+  #   gate (src/core/intercept_field.hpp); the report's circles meet it only at the
+  #   threshold, under the 150 m floor, and arrivals looped to enter the envelope.
+  flow_field: {kind: intercept, join_distance_m: 14000, turn_radius_m: 3000, capture_cone_deg: 15}
+  # - A reference profile along the distance to go (costs/approach_profile.hpp): height
+  #   and speed targets with a level deceleration segment before the gate sized by the
+  #   type's own drag, and a progress term scoring the profile time used up (a cost-to-go).
+  reference_profile: {enabled: true, angle_scale_deg: 3, decel_margin: 1.3}
+  # - No climb-descend-climb within a phase, and gentle control changes: arrivals never
+  #   climb, departures never descend; the climb angle changes by at most 1 deg a step.
+  envelope: {arrival_climb_max_deg: 0, departure_climb_min_deg: 0, climb_change_max_deg: 1,
+             bank_change_max_deg: 10, throttle_change_max: 0.3}
   weights:
-    arrival: {heading: 0.25, descent: 0.45, fuel: 0.10, approach_speed: 0.20}
+    arrival: {heading: 0.25, descent: 0.25, fuel: 0.10, approach_speed: 0.15, progress: 0.15, smoothness: 0.10}
+    # Departures keep the report's weights: with a smoothness weight taken from bearing and
+    # speed, the head-on pair turned away round the airport (the rate limits above smooth them).
+    departure: {bearing: 0.4, fuel: 0.1, altitude: 0.25, speed: 0.25}
+  # A speed error of 25 m/s scores 0 (SPEC E8's 50 let arrivals keep 250 kt too long and
+  # meet the gate too fast).
+  scales: {speed_mps: 25}
+  # Plans sat at exactly 3 NM and the plant's own wind closed the gap now and then (one
+  # loss in 10 seeds of the mixed scenario); a 0.25 NM planning buffer removed it and saved
+  # fuel. The plant and every report measure the 3 NM minimum itself.
+  separation: {planning_buffer_nm: 0.25}
