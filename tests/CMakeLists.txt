@@ -10,7 +10,9 @@ function(tma_add_test name)
     TMA_SHARED_DATA_DIR="${TMA_SHARED_DATA_DIR}"
     TMA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3000)
+  # 20 minutes: the longest test (the mixed scenario on 10 seeds) takes 3 to 9 on 2 cores;
+  # a hung DDS test then fails instead of stalling the whole run.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 endfunction()
 
 # One folder per area of the code.
