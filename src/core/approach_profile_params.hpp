@@ -14,7 +14,7 @@ struct ApproachProfile {
   real decel_m = 0.0f;           ///< L: level distance to slow at idle to the gate speed
   real glide_tan = 0.0524f;      ///< tan(beta_f): inside the gate
   /// Beyond the level segment: the tangent of the type's idle descent angle at the entry
-  /// speed, clean (a continuous descent at idle holds its speed on it): 2.6 deg for an
+  /// speed, clean (a continuous descent at idle holds its speed on it): 2.1 deg for an
   /// A320 at 250 kt, where 3 deg would make it gain speed it cannot lose before the gate.
   real descent_tan = 0.0524f;
 };

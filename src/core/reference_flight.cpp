@@ -29,12 +29,6 @@ real bank_towards(real chi, real want, real tas_mps) {
   return std::clamp(bank, -kBankMaxRad, kBankMaxRad);
 }
 
-/// Along-track acceleration in level flight at throttle tau: (T - D) / m.
-real level_acceleration(const PerformanceParams& perf, AeroConfig cfg, const AircraftState& s, real tau) {
-  const Control c{tau, 0.0f, 0.0f};
-  return (step_air(perf, cfg, s, c, control_trig(c), kDt).tas_mps - s.tas_mps) / kDt;
-}
-
 /// Advances s by one step of c, adding time, fuel and turning to r.
 void fly(const PerformanceParams& perf, AeroConfig cfg, const Control& c, AircraftState& s, ReferenceFlight& r) {
   const StepResult next = step_dynamics(perf, cfg, s, c, Wind{}, kDt);
@@ -57,14 +51,13 @@ ReferenceFlight arrival_reference(const PerformanceParams& perf, const ModelSett
   const EnvelopeLimits e = phase_envelope(m.envelope, Role::Arrival);
   ReferenceFlight r;
   AircraftState s = entry;
-  ApproachProfile p;
+  const ApproachProfile p = approach_profile_for(perf, m, s);  // the type's: once
   for (int k = 0; k < kMaxSteps; ++k) {
     const FlowSample flow = flow_sample_at(runway, m.flow, s.x_m, s.y_m);
     if (in_landing_envelope(m.landing, runway, flow, s)) {
       r.reached = true;
       return r;
     }
-    if (k % 10 == 0) p = approach_profile_for(perf, m, s);  // from its speed now, as the planner
     const AeroConfig cfg = aero_config_for(m.approach, Role::Arrival, runway, s);
     // Height onto the profile with a 20 s time constant, within the arrival's climb limits,
     // but never so steep at idle that it flies faster than the profile's speed: energy
@@ -74,12 +67,12 @@ ReferenceFlight arrival_reference(const PerformanceParams& perf, const ModelSett
     const real dz = profile_height_m(p, s_next) - s.z_m;
     real climb = std::clamp(std::atan2(dz, 20.0f * s.tas_mps), e.climb_min_rad, e.climb_max_rad);
     const real want_accel = std::clamp((profile_tas_mps(p, s_next) - s.tas_mps) / 10.0f, -1.0f, 1.0f);
-    const real sin_hold = (level_acceleration(perf, cfg, s, 0.0f) - want_accel) / 9.80665f;
+    const real sin_hold = (level_acceleration_mps2(perf, cfg, s, 0.0f) - want_accel) / 9.80665f;
     if (sin_hold > -1.0f && sin_hold < 1.0f) climb = std::clamp(climb, std::asin(sin_hold), e.climb_max_rad);
     // Idle, unless slower than the profile wants (then the thrust that holds its speed).
     real tau = 0.0f;
     if (s.tas_mps < profile_tas_mps(p, s_next) - 1.0f) {
-      const real a0 = level_acceleration(perf, cfg, s, 0.0f), a1 = level_acceleration(perf, cfg, s, 1.0f);
+      const real a0 = level_acceleration_mps2(perf, cfg, s, 0.0f), a1 = level_acceleration_mps2(perf, cfg, s, 1.0f);
       const real need = 9.80665f * std::sin(climb) - a0;
       tau = a1 > a0 ? std::clamp(need / (a1 - a0), 0.0f, 1.0f) : 0.0f;
     }
@@ -108,14 +101,14 @@ ReferenceFlight departure_reference(const PerformanceParams& perf, const ModelSe
     }
     const real want_accel = std::clamp((v_target - s.tas_mps) / 20.0f, -1.0f, 1.0f);
     Control c{1.0f, bank_towards(s.chi_rad, fast_atan2(exit_y - s.y_m, exit_x - s.x_m), s.tas_mps), 0.0f};
-    const real a_max = level_acceleration(perf, AeroConfig::Clean, s, 1.0f);
+    const real a_max = level_acceleration_mps2(perf, AeroConfig::Clean, s, 1.0f);
     if (s.z_m < target_alt_m) {
       // Maximum thrust; what it gives beyond the wanted acceleration climbs.
       const real sin_climb = std::clamp((a_max - want_accel) / 9.80665f, 0.0f, std::sin(e.climb_max_rad));
       const real to_level = (target_alt_m - s.z_m) / (s.tas_mps * kDt);
       c.climb_rad = std::min(std::asin(sin_climb), std::atan(to_level));
     } else {
-      const real a_idle = level_acceleration(perf, AeroConfig::Clean, s, 0.0f);
+      const real a_idle = level_acceleration_mps2(perf, AeroConfig::Clean, s, 0.0f);
       c.throttle = a_max > a_idle ? std::clamp((want_accel - a_idle) / (a_max - a_idle), 0.0f, 1.0f) : 1.0f;
     }
     c.climb_rad = std::max(c.climb_rad, e.climb_min_rad);

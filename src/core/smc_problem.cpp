@@ -55,8 +55,7 @@ ApproachProfile approach_profile_for(const PerformanceParams& perf, const ModelS
   mid.z_m = 1500.0f;
   mid.tas_mps = p.entry_tas_mps;
   mid.mass_kg = now.mass_kg;
-  const Control idle{0.0f, 0.0f, 0.0f};
-  const real accel = step_air(perf, AeroConfig::Clean, mid, idle, control_trig(idle), 1.0f).tas_mps - mid.tas_mps;
+  const real accel = level_acceleration_mps2(perf, AeroConfig::Clean, mid, 0.0f);
   const real sin_idle = std::fmin(std::fmax(-accel / 9.80665f, 0.01f), std::sin(-m.envelope.climb_min_rad));
   p.descent_tan = std::fmin(std::tan(std::asin(sin_idle)), p.glide_tan);
   p.decel_m = m.profile.decel_margin *
