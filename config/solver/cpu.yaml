@@ -8,7 +8,11 @@ smc:
   iterations: 24
   seed: 1
   schedule: {base: 3, scale: 5, rate: 0.05}
-  perturbation: {throttle: 0.05, bank_deg: 2, climb_deg: 0.5}
+  # Bank perturbed by 0.5 deg per iteration: at SPEC's 2 deg the flown heading wove by 2-5
+  # deg a step (arrivals turned 100-150 deg more than their reference paths), and the mixed
+  # scenario's departures wandered into conflicts (10 seeds: 133-200 steps, one loss of
+  # separation; at 0.5, 120-138 steps and none).
+  perturbation: {throttle: 0.05, bank_deg: 0.5, climb_deg: 0.5}
   warm_start: true
   warm_start_fraction: 0.1
   # Initial particles hold one control over the horizon (smooth plans from the start).
@@ -26,7 +30,11 @@ model:
   # - A reference profile along the distance to go (costs/approach_profile.hpp): height
   #   and speed targets with a level deceleration segment before the gate sized by the
   #   type's own drag, and a progress term scoring the profile time used up (a cost-to-go).
-  reference_profile: {enabled: true, angle_scale_deg: 3, decel_margin: 1.3}
+  #   Beyond the level segment it descends at 0.85 of the idle angle, so that an arrival
+  #   that falls behind can catch up at idle (at the full idle angle, the steepest held at
+  #   250 kt, arrivals reached the final turn 300-450 m high and looped), and the height
+  #   error is seen as an angle from no farther than 15 km (from 60 km out 300 m was 0.3 deg).
+  reference_profile: {enabled: true, angle_scale_deg: 3, decel_margin: 1.3, error_distance_max_m: 15000, descent_fraction: 0.85}
   # - No climb-descend-climb within a phase, and gentle control changes: arrivals never
   #   climb, departures never descend; the climb angle changes by at most 1 deg a step.
   envelope: {arrival_climb_max_deg: 0, departure_climb_min_deg: 0, climb_change_max_deg: 1,

@@ -100,6 +100,18 @@ struct ReferenceProfileSettings {
   /// An arrival more than this below its profile may climb (EnvelopeLimits'
   /// arrival_climb_max_rad is lifted for it): the way back after a missed approach.
   real recovery_below_m = 200.0f;
+  /// The descent term sees the height error as an angle from at most this far out (0: from
+  /// the threshold, however far). Beyond the level segment the profile descends at the idle
+  /// angle, the steepest an arrival holds without speeding up, so height above it cannot be
+  /// lost later: seen from 60 km, 300 m is 0.3 deg and scored next to nothing, and arrivals
+  /// from behind the runway reached their final turn 400 m high and looped (measured).
+  real error_distance_max_m = 0.0f;
+  /// Beyond the level segment the profile descends at this share of the type's idle
+  /// descent angle. At 1 it is the steepest descent an arrival holds at its entry speed,
+  /// which is the 250 kt limit: a plan that falls behind it (a shallower step, a gust)
+  /// can never catch up, and arrivals reached the final turn 300-450 m high and fast
+  /// (measured); below 1 an idle descent steeper than the profile wins height back.
+  real descent_fraction = 1.0f;
 };
 
 /// Control changes between consecutive steps at which the smoothness term reaches 0.

@@ -48,6 +48,10 @@ ReferenceFlight arrival_reference(const PerformanceParams& perf, const ModelSett
   // following of the turn: a tighter final turn than that is overshot and looped.
   const real r_turn = 1.2f * entry.tas_mps * entry.tas_mps / (9.80665f * std::tan(kBankMaxRad));
   m.flow.turn_radius_m = std::max(m.flow.turn_radius_m, r_turn);
+  // The idle descent itself, whatever share of it the planner's profile descends at
+  // (ReferenceProfileSettings::descent_fraction): from an entry below it, level until the
+  // idle path comes down to it, then idle. The yardstick stays the fuel-optimal descent.
+  m.profile.descent_fraction = 1.0f;
   const EnvelopeLimits e = phase_envelope(m.envelope, Role::Arrival);
   ReferenceFlight r;
   AircraftState s = entry;

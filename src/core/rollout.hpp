@@ -129,7 +129,8 @@ TMA_HD inline bool accumulate_step_terms(const ProblemView& pv, const AircraftTa
     const FlowSample flow = flow_sample_at(pv.arrival_runway, m.flow, s.x_m, s.y_m);
     sums.a += arrival_heading_score(pv.arrival_runway, flow, s.chi_rad);
     if (m.profile.enabled) {
-      sums.b += profile_height_score(t.profile, flow.distance_m, s.z_m, m.profile.angle_scale_rad);
+      sums.b += profile_height_score(t.profile, flow.distance_m, s.z_m, m.profile.angle_scale_rad,
+                                     m.profile.error_distance_max_m);
       if (m.arrival_weights.speed > 0.0f) {
         sums.c += profile_speed_score(t.profile, flow.distance_m, s.tas_mps, m.scales.speed_mps);
       }

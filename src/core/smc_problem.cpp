@@ -57,7 +57,7 @@ ApproachProfile approach_profile_for(const PerformanceParams& perf, const ModelS
   mid.mass_kg = now.mass_kg;
   const real accel = level_acceleration_mps2(perf, AeroConfig::Clean, mid, 0.0f);
   const real sin_idle = std::fmin(std::fmax(-accel / 9.80665f, 0.01f), std::sin(-m.envelope.climb_min_rad));
-  p.descent_tan = std::fmin(std::tan(std::asin(sin_idle)), p.glide_tan);
+  p.descent_tan = std::fmin(std::tan(std::asin(m.profile.descent_fraction * sin_idle)), p.glide_tan);
   p.decel_m = m.profile.decel_margin *
               idle_level_decel_distance_m(perf, m, p.gate_z_m, p.entry_tas_mps, p.gate_tas_mps, now.mass_kg);
   return p;

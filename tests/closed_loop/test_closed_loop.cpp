@@ -89,8 +89,9 @@ TEST(ClosedLoop, HeadOnPairKeepsSeparation) {
   EXPECT_EQ(r.separation_losses, 0);
   for (const AircraftResult& a : r.aircraft) {
     EXPECT_EQ(a.separation_losses, 0) << a.id;
-    // They did meet: without avoidance they would pass within metres.
-    EXPECT_LT(a.min_distance_m, 20000.0) << a.id;
+    EXPECT_EQ(a.outcome, Outcome::Exited) << a.id << " " << a.failure;
+    // They did meet and pass (within two minima): without avoidance within metres.
+    EXPECT_LT(a.min_distance_m, 12000.0) << a.id;
   }
 }
 
@@ -105,12 +106,12 @@ TEST(ClosedLoop, SameSeedSameTrajectoryWhateverTheThreadCount) {
 
 // The committed mixed scenario (10 arrivals, 10 departures over 100 steps): every aircraft
 // lands or exits with no separation loss in the plant on every one of 10 seeds (optimiser
-// and plant wind seeds both vary), and the runs take 150 steps on average (issue 15: the
-// report's standard scenario finishes in about 100; looping arrivals took 259). Measured
-// with the flyable test profile: 10 of 10, 123 to 164 steps, mean 142.
+// and plant wind seeds both vary), each run is done in 150 steps (issue 15: the report's
+// standard scenario finishes in about 100; looping arrivals took 259), and the arrivals take
+// at most 1.5 times their reference flights' time on average (interaction costs something).
+// Measured with the flyable test profile: 10 of 10, 120 to 138 steps.
 TEST(ClosedLoop, MixedScenarioLandsAndExitsEveryAircraftOnEverySeed) {
   int successes = 0;
-  double steps = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     SimOptions o;
     o.scenario_path = config_path("scenarios/mixed.yaml");
@@ -121,13 +122,23 @@ TEST(ClosedLoop, MixedScenarioLandsAndExitsEveryAircraftOnEverySeed) {
     const SimResult r = simulate(o, nullptr);
     const bool ok = r.landed == 10 && r.exited == 10 && r.failed == 0 && r.separation_losses == 0;
     successes += ok;
-    steps += r.steps_run;
-    std::printf("seed %llu: %d landed, %d exited, %d failed, %d separation losses, fuel %.0f kg, %d steps\n",
+    double time_ratio_sum = 0.0;
+    int arrivals = 0;
+    for (const AircraftResult& a : r.aircraft) {
+      if (a.role != Role::Arrival || !a.reference.reached) continue;
+      time_ratio_sum += a.time_in_tma_s / a.reference.time_s;
+      ++arrivals;
+    }
+    const double mean_time_ratio = arrivals > 0 ? time_ratio_sum / arrivals : 0.0;
+    std::printf("seed %llu: %d landed, %d exited, %d failed, %d separation losses, fuel %.0f kg, %d steps, "
+                "arrival time / reference %.2f\n",
                 static_cast<unsigned long long>(seed), r.landed, r.exited, r.failed, r.separation_losses,
-                r.total_fuel_kg, r.steps_run);
+                r.total_fuel_kg, r.steps_run, mean_time_ratio);
+    EXPECT_LE(r.steps_run, 150) << "seed " << seed;
+    EXPECT_EQ(arrivals, 10) << "seed " << seed;
+    EXPECT_LE(mean_time_ratio, 1.5) << "seed " << seed;
   }
   EXPECT_EQ(successes, 10);
-  EXPECT_LE(steps / 10.0, 150.0);
 }
 
 }  // namespace

@@ -13,5 +13,6 @@ tma_add_test(test_core
     test_infeasible.cpp
     test_optimiser.cpp
     test_plant_release.cpp
+    test_reference_flight.cpp
     test_resampling.cpp
   LIBS tma_core)

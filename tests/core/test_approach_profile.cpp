@@ -51,6 +51,35 @@ TEST(ApproachProfile, TheLevelSegmentIsWhatTheDragNeeds) {
   EXPECT_EQ(idle_level_decel_distance_m(a320_performance(), m, z, 80.0f, 85.0f, 62500), 0.0f);
 }
 
+TEST(ApproachProfile, BeyondTheLevelSegmentItDescendsAtTheSetShareOfTheIdleAngle) {
+  // At the full idle angle an arrival at 250 kt has no way to win back height it fell
+  // behind by: a shallower profile leaves it that (ReferenceProfileSettings).
+  ModelSettings m;
+  AircraftState now;
+  now.mass_kg = 62500;
+  const ApproachProfile idle = approach_profile_for(a320_performance(), m, now);
+  m.profile.descent_fraction = 0.85f;
+  const ApproachProfile shallower = approach_profile_for(a320_performance(), m, now);
+  EXPECT_NEAR(std::sin(std::atan(shallower.descent_tan)), 0.85f * std::sin(std::atan(idle.descent_tan)), 1e-5f);
+  EXPECT_EQ(shallower.decel_m, idle.decel_m);
+  EXPECT_LT(profile_height_m(shallower, 50000), profile_height_m(idle, 50000));
+}
+
+TEST(ApproachProfile, FarOutTheHeightErrorIsSeenFromTheSetDistance) {
+  // 300 m above the profile 60 km out is 0.3 deg from the threshold, next to nothing
+  // against a 3 deg scale; seen from 15 km it is 1.1 deg, and scored so.
+  const ApproachProfile p = a320_profile(128.6f);
+  const real scale = 3.0f * kDegToRad;
+  const real s = 60000.0f;
+  const real z = profile_height_m(p, s) + 300.0f;
+  const real from_threshold = profile_height_score(p, s, z, scale, 0.0f);
+  const real from_15km = profile_height_score(p, s, z, scale, 15000.0f);
+  EXPECT_GT(from_threshold, 0.9f);
+  EXPECT_NEAR(from_15km, 1.0f - std::atan(300.0f / 15000.0f) / scale, 0.02f);
+  // Inside the set distance, nothing changes.
+  EXPECT_EQ(profile_height_score(p, 12000.0f, 800.0f, scale, 15000.0f), profile_height_score(p, 12000.0f, 800.0f, scale, 0.0f));
+}
+
 TEST(ApproachProfile, IsTheTypesNotTheMoments) {
   // Drawn from the speed flown now, the profile ran away: faster, a longer level segment, a
   // lower profile, a steeper idle descent, faster still.

@@ -3,6 +3,7 @@
 // envelope's own conditions; the report's bounded circles do not.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/angles.hpp"
@@ -91,13 +92,53 @@ TEST(InterceptField, OnTheAxisInFrontItPointsAtTheThreshold) {
 }
 
 TEST(InterceptField, TheCaptureTurnsTowardsTheAxisAtMostTheCaptureAngle) {
+  // Between the threshold and the join point (18 km here), inside the cone.
   const FlowFieldSettings f = intercept();
-  for (real y : {-4000.0f, -500.0f, 500.0f, 4000.0f}) {
-    const FlowSample s = flow_sample(RunwayPoint{25000, y}, f);
+  for (real y : {-3000.0f, -500.0f, 500.0f, 3000.0f}) {
+    const FlowSample s = flow_sample(RunwayPoint{15000, y}, f);
     const real offset = wrap_pi(s.heading - kPi);  // > 0 turns towards -y
     EXPECT_GT(offset * y, 0.0f) << y;
     EXPECT_LE(std::fabs(offset), f.capture_max_rad + 1e-5f) << y;
   }
+}
+
+TEST(InterceptField, InFrontOfTheJoinPointItFliesTheFinalTurnNotACutAcrossIt) {
+  // On the final turn's circle beyond J (R 4 km, J 18 km), the field is the circle's own
+  // tangent, although the capture cone covers the circle's outer half: the cone's 30 deg
+  // intercept cut across the turn there, and arrivals from behind the runway crossed the
+  // axis at 40-60 deg (issue 15).
+  const FlowFieldSettings f = intercept();
+  for (real phi_deg : {30.0f, 60.0f, 90.0f, 120.0f, 150.0f}) {
+    const real phi = phi_deg * kDegToRad;
+    for (real side : {1.0f, -1.0f}) {
+      // Clockwise round the upper circle (centre (J, R)), anticlockwise round the lower one:
+      // phi from J, where the heading is the inbound course.
+      const RunwayPoint p{f.join_distance_m + f.turn_radius_m * std::sin(phi),
+                          side * f.turn_radius_m * (1.0f - std::cos(phi))};
+      const FlowSample s = flow_sample(p, f);
+      EXPECT_NEAR(wrap_pi(s.heading - (kPi + side * phi)), 0.0f, 0.02f) << phi_deg << " deg, side " << side;
+    }
+  }
+  // Just beyond J, 200 m off the axis: a capture, not a tight circle.
+  const FlowSample near = flow_sample(RunwayPoint{f.join_distance_m + 500.0f, 200.0f}, f);
+  EXPECT_LE(std::fabs(wrap_pi(near.heading - kPi)), f.capture_max_rad);
+}
+
+TEST(InterceptField, BeyondTheJoinPointTheDistanceToGoHasNoJumps) {
+  // The progress term scores the distance to go: where it jumps down, plans are paid to
+  // cut across. Beyond J the capture cone's distance, straight to the threshold, met the
+  // final turn's, round the circle, with jumps of up to 5 km (the turn's length).
+  const FlowFieldSettings f = intercept();
+  constexpr real kMove = 100.0f;
+  real worst_m = 0.0f;
+  for (real x = f.join_distance_m + kMove; x < 45000.0f; x += 200.0f) {
+    for (real y = -20000.0f; y < 20000.0f; y += 200.0f) {
+      const real d = flow_sample(RunwayPoint{x, y}, f).distance_m;
+      worst_m = std::max(worst_m, std::fabs(flow_sample(RunwayPoint{x + kMove, y}, f).distance_m - d) - kMove);
+      worst_m = std::max(worst_m, std::fabs(flow_sample(RunwayPoint{x, y + kMove}, f).distance_m - d) - kMove);
+    }
+  }
+  EXPECT_LT(worst_m, 100.0f);
 }
 
 TEST(InterceptField, BesideTheRunwayItSendsTheAircraftOutboundFirst) {

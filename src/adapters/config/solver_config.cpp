@@ -114,6 +114,8 @@ void read_profile(ConfigNode n, ReferenceProfileSettings& p) {
   read_deg(n, "angle_scale_deg", p.angle_scale_rad, 0.1, 20);
   read_real(n, "decel_margin", p.decel_margin, 1, 3);
   read_real(n, "recovery_below_m", p.recovery_below_m, 0, 5000);
+  read_real(n, "error_distance_max_m", p.error_distance_max_m, 0, 200000);
+  read_real(n, "descent_fraction", p.descent_fraction, 0.3, 1);
   n.finish();
 }
 

@@ -64,10 +64,13 @@ TMA_HD inline real profile_time_to_gate_s(const ApproachProfile& p, real s_m) {
 /// z_ref), against `scale_rad` (the tangent stands for the angle: within 0.1 % at these
 /// angles, and no atan2). An angle, not a height, as the report's term and the landing
 /// envelope are: metres matter more close in, where the envelope's 1 deg is 175 m at the
-/// gate, than 30 km out.
-TMA_HD inline real profile_height_score(const ApproachProfile& p, real s_m, real z_m, real scale_rad) {
-  const real s = s_m > 100.0f ? s_m : 100.0f;
-  const real z_ref = profile_height_m(p, s);
+/// gate, than 30 km out. Beyond `error_distance_max_m` (> 0) the angle is seen from that
+/// distance instead (ReferenceProfileSettings::error_distance_max_m says why).
+TMA_HD inline real profile_height_score(const ApproachProfile& p, real s_m, real z_m, real scale_rad,
+                                        real error_distance_max_m) {
+  const real s_clamped = s_m > 100.0f ? s_m : 100.0f;
+  const real z_ref = profile_height_m(p, s_clamped);
+  const real s = error_distance_max_m > 0.0f && s_clamped > error_distance_max_m ? error_distance_max_m : s_clamped;
   const real tan_error = std::fabs(z_m - z_ref) * s / (s * s + std::fmax(z_m, 0.0f) * z_ref);
   const real j = 1.0f - tan_error / scale_rad;
   return j < 0.0f ? 0.0f : j;
