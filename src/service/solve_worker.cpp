@@ -5,7 +5,7 @@
 namespace tma::service {
 
 SolveWorker::SolveWorker(std::unique_ptr<MpcController> controller)
-    : controller_(std::move(controller)), backend_name_(controller_->backend().name()), model_(controller_->model()),
+    : controller_(std::move(controller)), backend_name_(controller_->backend().name()),
       thread_([this] { run(); }) {}
 
 SolveWorker::~SolveWorker() {
@@ -37,11 +37,6 @@ std::optional<SolveOutcome> SolveWorker::wait(std::uint32_t update, std::optiona
     cv_.wait(lock, done);
   }
   return outcome_;
-}
-
-bool SolveWorker::busy() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return running_ || job_.has_value();
 }
 
 void SolveWorker::run() {

@@ -46,16 +46,13 @@ class SolveWorker {
   /// when it is not done by then.
   std::optional<SolveOutcome> wait(std::uint32_t update, std::optional<SteadyTime> until);
 
-  bool busy() const;
   const std::string& backend_name() const { return backend_name_; }
-  const ModelSettings& model() const { return model_; }
 
  private:
   void run();
 
   std::unique_ptr<MpcController> controller_;
   std::string backend_name_;
-  ModelSettings model_;
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::optional<SolveJob> job_;          ///< waiting to start
