@@ -10,11 +10,6 @@ smc:
   warm_start: true
   warm_start_fraction: 0.1
   hold_initial_controls: true
-  # Bank perturbed by 0.5 deg per iteration: at SPEC's 2 deg the flown heading wove by 2-5
-  # deg a step (arrivals turned 100-150 deg more than their reference paths), and the mixed
-  # scenario's departures wandered into conflicts (10 seeds: 133-200 steps, one loss of
-  # separation; at 0.5, 120-138 steps and none).
-  perturbation: {throttle: 0.05, bank_deg: 0.5, climb_deg: 0.5}
 mpc:
   horizon: 6
   dt_s: 10
@@ -27,7 +22,11 @@ model:
   # - A reference profile along the distance to go (costs/approach_profile.hpp): height
   #   and speed targets with a level deceleration segment before the gate sized by the
   #   type's own drag, and a progress term scoring the profile time used up (a cost-to-go).
-  reference_profile: {enabled: true, angle_scale_deg: 3, decel_margin: 1.3, error_distance_max_m: 15000, descent_fraction: 0.85}
+  # The profile's descent at the full idle angle and SPEC's 2 deg bank perturbation, unlike
+  # test.yaml: with 128 particles and 10 iterations, test.yaml's settings sent
+  # short_mixed.yaml's ARR2 (which starts 270 m above its profile, 14 km out) round on a
+  # missed approach, over the speed limit and into the ground (issue 15's note).
+  reference_profile: {enabled: true, angle_scale_deg: 3, decel_margin: 1.3}
   # - No climb-descend-climb within a phase, and gentle control changes: arrivals never
   #   climb, departures never descend; the climb angle changes by at most 1 deg a step.
   envelope: {arrival_climb_max_deg: 0, departure_climb_min_deg: 0, climb_change_max_deg: 1,
