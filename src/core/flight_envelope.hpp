@@ -3,6 +3,8 @@
 /// @brief Unary constraints: flight envelope and minimum mass (report section "Constraint
 /// Handling"). Each check returns whether the constraint holds; how the optimiser treats a
 /// violation (zero weight) is its own choice (STYLE 5).
+#include <cmath>
+
 #include "aircraft_state.hpp"
 #include "hd.hpp"
 #include "model_settings.hpp"
@@ -59,6 +61,20 @@ TMA_HD inline EnvelopeLimits phase_envelope(const EnvelopeLimits& e, Role role) 
 /// unless its task lifts them (AircraftTask::climb_recovery).
 TMA_HD inline EnvelopeLimits task_envelope(const EnvelopeLimits& e, const AircraftTask& t) {
   return t.climb_recovery != 0 ? e : phase_envelope(e, t.role);
+}
+
+/// The state limits of one aircraft's plan: an aircraft that starts faster than its speed
+/// limit (a report of 260 kt below 10,000 ft, or one pushed over it) may fly as fast as it
+/// starts and no faster. Without this every plan of it failed at its first step, the
+/// fallback's ranking had nothing to choose by, and it took whichever plan came first: an
+/// arrival on a missed approach (config/service/test/short_mixed.yaml) accelerated to
+/// 183 m/s and descended into the ground.
+TMA_HD inline EnvelopeLimits task_state_envelope(const EnvelopeLimits& e, const AircraftTask& t) {
+  if (!(t.initial.tas_mps > tas_max_at(e, t.initial.z_m))) return e;
+  EnvelopeLimits r = e;
+  r.tas_max_mps = std::fmax(e.tas_max_mps, t.initial.tas_mps);
+  r.low_altitude_tas_max_mps = std::fmax(e.low_altitude_tas_max_mps, t.initial.tas_mps);
+  return r;
 }
 
 TMA_HD inline unsigned check_control_envelope(const EnvelopeLimits& e, const Control& c) {

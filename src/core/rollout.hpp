@@ -88,7 +88,8 @@ struct alignas(16) AirTrackStep {
 /// UnaryViolation bits of predicted step k: control c and the state s after the step.
 TMA_HD inline unsigned step_envelope_violations(const ProblemView& pv, const PerformanceParams& perf,
                                                 const AircraftTask& t, const Control& c, const AircraftState& s) {
-  return check_control_envelope(task_envelope(pv.model.envelope, t), c) | check_state_envelope(pv.model.envelope, s, perf.oew_kg);
+  return check_control_envelope(task_envelope(pv.model.envelope, t), c) |
+         check_state_envelope(task_state_envelope(pv.model.envelope, t), s, perf.oew_kg);
 }
 
 /// A sample's use of its particle's track (air_track): `steps` holds one AirTrackStep per

@@ -33,6 +33,21 @@ TEST(Envelope, StateLimits) {
   EXPECT_EQ(check_state_envelope(e, at(0, 0, NAN, 120), 42600) & kViolAltitude, unsigned{kViolAltitude});
 }
 
+TEST(Envelope, AnAircraftThatStartsOverItsSpeedLimitMayHoldItsSpeedButNotGainMore) {
+  // Otherwise every plan of it fails at its first step and the fallback has nothing to rank.
+  const EnvelopeLimits e;
+  AircraftTask fast;
+  fast.initial = at(0, 0, 2000, 140);
+  const EnvelopeLimits fe = task_state_envelope(e, fast);
+  EXPECT_EQ(check_state_envelope(fe, at(0, 0, 2000, 135), 42600), 0u);
+  EXPECT_EQ(check_state_envelope(fe, at(0, 0, 2000, 140), 42600), 0u);
+  EXPECT_EQ(check_state_envelope(fe, at(0, 0, 2000, 141), 42600), unsigned{kViolSpeed});
+  // Within its limit, the task's state limits are the envelope's.
+  AircraftTask legal;
+  legal.initial = at(0, 0, 2000, 120);
+  EXPECT_EQ(check_state_envelope(task_state_envelope(e, legal), at(0, 0, 2000, 140), 42600), unsigned{kViolSpeed});
+}
+
 TEST(Envelope, ControlLimits) {
   const EnvelopeLimits e;
   EXPECT_EQ(check_control_envelope(e, Control{0.5f, 0.1f, 0.05f}), 0u);
