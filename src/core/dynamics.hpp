@@ -90,8 +90,6 @@ TMA_HD inline StepResult step_with_wind(const AircraftState& s, const AirStep& a
   return r;
 }
 
-/// Advances one aircraft by dt under control c and wind w (report eq. hor), thrust from
-/// throttle (SPEC C6), coordinated-turn lift (SPEC C3) and OpenAP fuel flow.
 /// Along-track acceleration in level, wings-level flight at throttle tau: (T - D) / m, from
 /// one second of step_air. Divided by g it is the sine of the climb angle that holds the
 /// speed (negative at idle: the idle descent angle).
@@ -101,6 +99,8 @@ TMA_HD inline real level_acceleration_mps2(const PerformanceParams& p, AeroConfi
   return step_air(p, cfg, s, c, control_trig(c), 1.0f).tas_mps - s.tas_mps;
 }
 
+/// Advances one aircraft by dt under control c and wind w (report eq. hor), thrust from
+/// throttle (SPEC C6), coordinated-turn lift (SPEC C3) and OpenAP fuel flow.
 TMA_HD inline StepResult step_dynamics(const PerformanceParams& p, AeroConfig cfg,
                                        const AircraftState& s, const Control& c, const ControlTrig& trig,
                                        Wind w, real dt_s) {
