@@ -189,6 +189,27 @@
       </qos>
     </data_reader>
 
+    <!-- Advisories for a recorder (a soak test's log, an analysis tool): every update's
+         advisory kept until taken, where a display keeps only the latest per aircraft. -->
+    <data_reader profile_name="tma_advisories_recorder">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>64000</max_samples>
+          <max_instances>1000</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><sec>1</sec></lease_duration>
+        </liveliness>
+      </qos>
+    </data_reader>
+
     <!-- Service status: one per update, the latest kept for late joiners. -->
     <data_writer profile_name="tma_status_writer">
       <topic>

@@ -204,13 +204,13 @@ std::vector<ActiveAircraft> AdvisoryService::controller_input(const std::vector<
 void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& heard, std::optional<SteadyTime> budget_end,
                              std::optional<SteadyTime> publish_by, bool new_run) {
   const SteadyTime started = steady_clock::now();
-  // Aircraft of a source over its limits or on probation are not advised (source_book.hpp):
-  // they never take the optimiser's or the network's time from the aircraft of sources
-  // within theirs.
+  // Aircraft of a source over its limits or on probation (source_book.hpp), and once-heard
+  // tracks of a source of such (Track::unconfirmed), are not advised: they never take the
+  // optimiser's or the network's time from the aircraft of sources within their limits.
   std::vector<Track> all_tracks;
   all_tracks.reserve(heard.size());
   for (const Track& t : heard) {
-    if (!t.source_over_limit && !t.source_on_probation) all_tracks.push_back(t);
+    if (!t.source_over_limit && !t.source_on_probation && !t.unconfirmed) all_tracks.push_back(t);
   }
   const int unadvised = static_cast<int>(heard.size() - all_tracks.size());
   // The problem holds at most kMaxAircraft; the rest get hold advisories (priority.hpp).

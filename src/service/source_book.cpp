@@ -88,20 +88,37 @@ void SourceBook::accepted(const std::string& id, Time at) {
   s.last_heard = at;
 }
 
-void SourceBook::rejected(const std::string& id, Time at, bool for_limit, bool future, bool new_id_off_clock) {
-  if (!knows(id) && sources_.size() >= limits_.max_sources) return;  // counted in the totals only
+std::optional<std::string> SourceBook::rejected(const std::string& id, Time at, bool for_limit, bool future,
+                                                bool new_id_off_clock) {
+  if (!knows(id) && sources_.size() >= limits_.max_sources) return std::nullopt;  // counted in the totals only
   Source& src = source(id, at);
   src.last_heard = at;
-  // A new id rejected as stale or future counts as a new id for probation: a flood whose
-  // samples arrive late brings few accepted ids, and must not look like a quiet feed.
+  std::optional<std::string> newly_over;
+  // A new id rejected as stale or future counts as a new id, for probation and for the
+  // rate: a flood whose samples arrive late brings few accepted ids, and must not look like
+  // a quiet feed (its trust decays while the service is not hearing it, and it came back
+  // trusted after a stall of the reader) nor keep its tokens.
   if (new_id_off_clock) {
     src.recent_new_ids = recent_new_ids_at(src, at) + 1.0;
     src.recent_at = at;
+    src.tokens = tokens_at(src, at) - 1.0;
+    src.refilled_at = at;
+    if (src.tokens < 0.0) {
+      src.tokens = 0.0;
+      if (!src.stats.over_limit) {
+        std::ostringstream o;
+        o << "the source brings new ids faster than " << limits_.new_ids_per_s
+          << " per second (counting those behind or ahead of the service's clock)";
+        newly_over = o.str();
+      }
+      src.stats.over_limit = true;
+    }
   }
   SourceStats& s = src.stats;
   ++s.rejected;
   if (for_limit) ++s.over_limit_rejected;
   if (future) ++s.future;
+  return newly_over;
 }
 
 bool SourceBook::over_limit(const std::string& id) const {

@@ -72,8 +72,10 @@ class SourceBook {
 
   void held(const std::string& source, int delta);
   void accepted(const std::string& source, Time at);
-  /// `new_id_off_clock`: a sample of an id not held, rejected as stale or future.
-  void rejected(const std::string& source, Time at, bool for_limit, bool future, bool new_id_off_clock);
+  /// `new_id_off_clock`: a sample of an id not held, rejected as stale or future: it
+  /// spends a new id, and a source with none left is over its limit from now on. Returns
+  /// why when that made it newly over its limit.
+  std::optional<std::string> rejected(const std::string& source, Time at, bool for_limit, bool future, bool new_id_off_clock);
   bool over_limit(const std::string& source) const;
   /// On probation at `now` (see above); a source not known is.
   bool on_probation(const std::string& source, Time now) const;

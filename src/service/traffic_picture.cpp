@@ -82,8 +82,9 @@ void TrafficPicture::reject(const dds::StateMessage& m, const Rejection& r, Stea
   ++rejections_[static_cast<std::size_t>(r.reason)];
   const auto it = tracks_.find(m.id);
   const bool off_clock = r.reason == RejectReason::Stale || r.reason == RejectReason::Future;
-  book_.rejected(m.writer, at, r.reason == RejectReason::SourceLimit, r.reason == RejectReason::Future,
-                 off_clock && it == tracks_.end());
+  const std::optional<std::string> over = book_.rejected(m.writer, at, r.reason == RejectReason::SourceLimit,
+                                                         r.reason == RejectReason::Future, off_clock && it == tracks_.end());
+  if (over && on_source_over_limit_) on_source_over_limit_(m.writer, *over);
   if (it != tracks_.end() && it->second.source == m.writer) it->second.rejected_since_taken = true;
   // A source over its limit is logged once (on_source_over_limit), not once per id.
   if (r.reason == RejectReason::SourceLimit || book_.over_limit(m.writer) || !on_rejection_) return;
@@ -154,6 +155,7 @@ std::optional<RejectReason> TrafficPicture::offer_locked(const dds::StateMessage
     if (t.type.surrogate && on_surrogate_) on_surrogate_(m.id, m.icao_type, t.type);
   }
   t.role = m.role;
+  if (known == nullptr || m.time_s > t.time_s) ++t.samples;
   t.time_s = m.time_s;
   t.state = m.state;
   t.intent = m.intent;
@@ -206,6 +208,13 @@ void TrafficPicture::remove(const std::string& id) {
 
 std::vector<Track> TrafficPicture::take_active(SteadyTime now, std::chrono::nanoseconds max_silence) {
   std::lock_guard<std::mutex> lock(mutex_);
+  // Per source: tracks heard once, and confirmed ones (Track::unconfirmed).
+  std::map<std::string, std::pair<std::uint32_t, std::uint32_t>> once_and_confirmed;
+  for (const auto& [id, t] : tracks_) {
+    auto& c = once_and_confirmed[t.source];
+    ++(t.samples < 2 ? c.first : c.second);
+  }
+  const std::uint32_t allowance = std::min(settings_.sources.max_aircraft, settings_.sources.burst_ids) / 2;
   std::vector<Track> out;
   for (auto it = tracks_.begin(); it != tracks_.end();) {
     const auto silence = now - it->second.received_at;
@@ -218,6 +227,8 @@ std::vector<Track> TrafficPicture::take_active(SteadyTime now, std::chrono::nano
       out.push_back(it->second);
       out.back().source_over_limit = book_.over_limit(it->second.source);
       out.back().source_on_probation = book_.on_probation(it->second.source, now);
+      const auto& c = once_and_confirmed[it->second.source];
+      out.back().unconfirmed = it->second.samples < 2 && c.first > c.second + allowance;
       it->second.rejected_since_taken = false;
     }
     ++it;

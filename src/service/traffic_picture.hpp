@@ -75,6 +75,16 @@ struct Track {
   bool rejected_since_taken = false; ///< a sample was rejected since the last update took it
   bool source_over_limit = false;    ///< set by take_active/take_frame: its source is over a limit
   bool source_on_probation = false;  ///< set by take_active: its source joined late and is on probation
+  /// Samples that moved the track on in time: a real feed updates each aircraft every
+  /// cycle, a flood of ids sends each id once.
+  std::uint32_t samples = 0;
+  /// Set by take_active: heard once only, from a source whose once-heard tracks outnumber
+  /// its confirmed ones (two samples or more) by more than half its burst. A flood spread
+  /// thin over many sources stays within each one's rate and, after a stall of the reader,
+  /// out of probation; its ids are never heard twice. Not advised until a second sample
+  /// confirms it; a real feed's new aircraft (a few at a time, beside many confirmed ones)
+  /// are advised at once.
+  bool unconfirmed = false;
 };
 
 class TrafficPicture {

@@ -55,7 +55,11 @@ class Display {
 
   /// `state_deadline_s`: what the source side offers; the service's state reader asks for
   /// 1.5 update intervals, so a source must promise at least that rate.
-  explicit Display(int domain, double state_deadline_s = 0.5) {
+  /// `advisories_profile`: a display's reader keeps the latest advisory per aircraft, so a
+  /// test process starved of CPU may see an update's advisory replaced by the next before it
+  /// takes it; tests that check every update read as a recorder (config/service/qos.xml).
+  explicit Display(int domain, double state_deadline_s = 0.5,
+                   const std::string& advisories_profile = "tma_advisories_reader") {
     dds::DomainSettings s;
     s.domain_id = domain;
     s.qos_file = qos_file();
@@ -67,7 +71,7 @@ class Display {
     ah.on_sample = [this](dds::AdvisoryMessage&& a) { advisories.push(Received{std::move(a), Clock::now()}); };
     ah.on_liveliness = [this](int n) { service_alive.push(Alive{n, Clock::now()}); };
     advisory_reader_ = std::make_unique<dds::Reader<dds::AdvisoryMessage>>(
-        *domain_, "tma/advisories", dds::EndpointQos{"tma_advisories_reader", std::nullopt}, ah);
+        *domain_, "tma/advisories", dds::EndpointQos{advisories_profile, std::nullopt}, ah);
     dds::ReaderHandlers<dds::StatusMessage> sh;
     sh.on_sample = [this](dds::StatusMessage&& m) { status.push(std::move(m)); };
     status_reader_ = std::make_unique<dds::Reader<dds::StatusMessage>>(

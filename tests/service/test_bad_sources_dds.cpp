@@ -83,7 +83,7 @@ using Attack = std::function<HostileSource::Schedule(const ServiceClock&)>;
 Outcome run_with(int domain, const Expected& e, int hostile_writers, const Attack& attack, const std::string& name) {
   Outcome o;
   const auto started = Clock::now();
-  Display display(domain);
+  Display display(domain, 0.5, "tma_advisories_recorder");
   auto advisord = start_advisord(domain, name + "_advisord", {"--solver", e.solver});
   auto plant = start_plant(domain, e.scenario, name + "_plant", {"--rate", "20", "--solver", e.solver});
   // The attack starts a few updates into the run (a source heard at start-up is trusted at
@@ -236,15 +236,13 @@ void flood_test(int domain, const Expected& e, int writers, const std::string& n
 }
 
 TEST(BadSourcesDds, SamplesFromTheFutureLeaveThePlantsTrafficAsWithoutThem) { future_test(129, kShort, "future"); }
-// The flood tests are not in the suite yet (issue 22 stays open): on 2 loaded cores an update
-// now and then publishes no advisory while the flood is on (seen: "no advisory at all in
-// update 16"), or a few more than 8 aircraft-steps go unadvised (9 seen). Run them with
-// build/tests/service/test_service_dds_bad_sources --gtest_also_run_disabled_tests
-// --gtest_filter='*Flood*:-*WholeMixed*'
-TEST(BadSourcesDds, DISABLED_AFloodOfIdsFromOneSourceIsCutAtItsLimitAndNoRealAircraftIsMissed) {
+TEST(BadSourcesDds, AFloodOfIdsFromOneSourceIsCutAtItsLimitAndNoRealAircraftIsMissed) {
   flood_test(130, kShort, 1, "flood1");
 }
-TEST(BadSourcesDds, DISABLED_AFloodSpreadOverFiftySourcesIsCutAtTheirLimits) { flood_test(131, kShort, 50, "flood50"); }
+// Fifty writers, each trickling new ids within its rate (their samples reach the service in
+// bursts and trickles on two shared cores): the ids never heard twice are not advised
+// (Track::unconfirmed), and those arriving late spend the rate (SourceBook::rejected).
+TEST(BadSourcesDds, AFloodSpreadOverFiftySourcesIsCutAtTheirLimits) { flood_test(131, kShort, 50, "flood50"); }
 
 TEST(BadSourcesDds, DISABLED_WholeMixedNoBadSource) {
   const Outcome o = run_with(132, kWhole, 0, {}, "whole_baseline");

@@ -140,6 +140,25 @@ TEST_F(SourcesTest, NewIdsFasterThanTheRateAfterTheBurstAreRejected) {
   EXPECT_EQ(picture.sources_over_limit(), 1u);
 }
 
+// A flood whose samples reach the service late (behind its clock: stale) spends its rate
+// all the same: its new ids are counted, and it goes over its limit like a punctual flood.
+// Before, its tokens were kept, and after a stall of the reader such a source came back
+// trusted with a full burst (issue 22: 57 of a flood's aircraft advised in one update).
+TEST_F(SourcesTest, NewIdsArrivingStaleSpendTheRateToo) {
+  plant_cycle(0);
+  plant_cycle(5);  // the service's clock at 50 s
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(picture.offer(sample("S" + std::to_string(i), 10.0, "late"), t0 + 5s), RejectReason::Stale) << i;
+  }
+  EXPECT_EQ(picture.sources_over_limit(), 0u);  // its 5 at once, spent
+  EXPECT_EQ(picture.offer(sample("S5", 10.0, "late"), t0 + 5s), RejectReason::Stale);
+  EXPECT_EQ(over, std::vector<std::string>{"late"});  // reported once
+  EXPECT_EQ(picture.sources_over_limit(), 1u);
+  // From now on its new ids take the cheap path, on time or not; the plant is untouched.
+  EXPECT_EQ(picture.offer(sample("S6", 50.0, "late"), t0 + 5s), RejectReason::SourceLimit);
+  EXPECT_NO_FATAL_FAILURE(plant_cycle(6));
+}
+
 TEST_F(SourcesTest, AnIdHeldByALiveSourceIsNotTakenByAnother) {
   plant_cycle(0);
   EXPECT_EQ(picture.offer(sample("P0", 5.0, "other"), t0 + 500ms), RejectReason::OtherSource);
@@ -209,6 +228,39 @@ TEST_F(SourcesTest, ASourceJoiningLaterIsOnProbationForAWhile) {
   }
   EXPECT_TRUE(probation(t0 + 6600ms)["early"]);
   EXPECT_FALSE(probation(t0 + 12s)["early"]);  // the count has decayed below half the burst
+}
+
+// A flood spread thin enough that each source stays within its rate and out of probation
+// (issue 22: fifty writers, each trickling new ids after a stall of the reader) brings ids
+// that are never heard again: once-heard tracks of a source that has more of them than
+// confirmed ones (beyond half its burst) are not advised until a second sample confirms
+// them. A real feed's new aircraft, a few beside many confirmed ones, are advised at once.
+TEST_F(SourcesTest, OnceHeardIdsOfASourceOfThemAreNotAdvisedUntilConfirmed) {
+  plant_cycle(0);
+  ASSERT_FALSE(picture.offer(sample("G0", 0.0, "ghosts"), t0 + 200ms));  // trusted at start-up
+  plant_cycle(1);
+  for (int i = 1; i < 5; ++i) {  // one new id every 4 s wall: within the rate, off probation
+    plant_cycle(4 * i);
+    ASSERT_FALSE(picture.offer(sample("G" + std::to_string(i), 40.0 * i, "ghosts"), t0 + i * 4s)) << i;
+  }
+  ASSERT_FALSE(picture.offer(sample("NEW", 160.0, "plant"), t0 + 16s));  // the plant's new aircraft
+  const auto flags = [&](SteadyTime now) {
+    std::map<std::string, std::pair<bool, bool>> f;  // id -> (on probation, unconfirmed)
+    for (const Track& t : picture.take_active(now, 20s)) f[t.id] = {t.source_on_probation, t.unconfirmed};
+    return f;
+  };
+  std::map<std::string, std::pair<bool, bool>> f = flags(t0 + 16s);
+  for (int i = 0; i < 5; ++i) {
+    const std::string g = "G" + std::to_string(i);
+    EXPECT_FALSE(f[g].first) << g;  // probation alone lets them through
+    EXPECT_TRUE(f[g].second) << g;
+  }
+  for (const char* p : {"P0", "P1", "P2", "NEW"}) EXPECT_FALSE(f[p].second) << p;
+  // A second sample confirms a track of the ghost source; the rest stay unconfirmed.
+  ASSERT_FALSE(picture.offer(sample("G4", 170.0, "ghosts"), t0 + 17s));
+  f = flags(t0 + 17s);
+  EXPECT_FALSE(f["G4"].second);
+  EXPECT_TRUE(f["G3"].second);
 }
 
 // A feed restarted (a new writer) after its last run disposed of every aircraft is the only
