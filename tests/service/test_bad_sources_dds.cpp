@@ -8,6 +8,9 @@
 // The suite runs the short mixed scenario (2 arrivals, 2 departures, 20 s each at the test
 // clock, 20x). The whole mixed scenario (10 and 10) is the DISABLED_ variants: run them with
 // --gtest_also_run_disabled_tests --gtest_filter='*WholeMixed*' (about 2 minutes each).
+// WholeMixedFloodFromOneSource's hostile writer holds about 160,000 instances at the end and
+// Fast DDS 2.9 took over five minutes to delete it (seen twice, after the plant had finished
+// clean): read its outcome from the plant's log, TempDir()/whole_flood1_plant.log.
 #include <gtest/gtest.h>
 
 #include <csignal>
