@@ -10,6 +10,7 @@ add_library(tma_service STATIC
   advisory_service.cpp
   aircraft_types.cpp
   backend_factory.cpp
+  common_instant.cpp
   conflict_probe.cpp
   log_text.cpp
   plausibility.cpp

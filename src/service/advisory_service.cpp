@@ -7,6 +7,7 @@
 #include <set>
 
 #include "backend_factory.hpp"
+#include "common_instant.hpp"
 #include "conflict_probe.hpp"
 #include "log_text.hpp"
 #include "priority.hpp"
@@ -213,6 +214,10 @@ void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& heard, s
     if (!t.source_over_limit && !t.source_on_probation && !t.unconfirmed) all_tracks.push_back(t);
   }
   const int unadvised = static_cast<int>(heard.size() - all_tracks.size());
+  // One instant for all (common_instant.hpp); a gap beyond the staleness limit cannot occur
+  // among active tracks, and is not extrapolated further.
+  const std::size_t late = bring_to_common_instant(all_tracks, config_.picture.stale_after_s);
+  if (late > 0) spdlog::debug("update {}: {} aircraft dead-reckoned to the newest sample's time", k, late);
   // The problem holds at most kMaxAircraft; the rest get hold advisories (priority.hpp).
   std::vector<AircraftState> states;
   states.reserve(all_tracks.size());

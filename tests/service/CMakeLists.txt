@@ -5,6 +5,7 @@ if(NOT TMA_DDS)
 endif()
 tma_add_test(test_service_units
   SOURCES test_traffic_picture.cpp test_picture_sources.cpp test_update_clock.cpp test_fallbacks.cpp test_service_config.cpp
+          test_common_instant.cpp
   LIBS tma_service)
 
 set(TMA_SERVICE_IT_DEFS TMA_ADVISORD_EXE="$<TARGET_FILE:tma-advisord>" TMA_PLANT_EXE="$<TARGET_FILE:tma-plant>")

@@ -1,0 +1,22 @@
+#pragma once
+/// @file common_instant.hpp
+/// @brief The optimiser plans every aircraft from one instant (issue 22). A sample that
+/// reached the service after the update took the picture (a source late in its cycle, a
+/// states reader busy with a flood) leaves its aircraft at the previous cycle, an update
+/// interval behind the others: planned from there, its first advised control is flown a step
+/// late and its predicted separation is off by the distance flown meanwhile (1.3 km at
+/// 130 m/s and 10 s). Such a track is dead-reckoned to the newest sample's time, as a
+/// surveillance tracker extrapolates a track between plots: along its heading at its true
+/// airspeed, at its height (the state carries no vertical rate), without wind.
+#include <cstddef>
+#include <vector>
+
+#include "traffic_picture.hpp"
+
+namespace tma::service {
+
+/// Moves every track older than the newest one in `tracks` to the newest one's time (at
+/// most `max_gap_s` forward: an older track is moved that far). Returns how many moved.
+std::size_t bring_to_common_instant(std::vector<Track>& tracks, double max_gap_s);
+
+}  // namespace tma::service
