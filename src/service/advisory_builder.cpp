@@ -94,6 +94,13 @@ dds::AdvisoryMessage AdvisoryBuilder::fallback(const Track& t, const std::vector
   return a;
 }
 
+AircraftState AdvisoryBuilder::dead_reckoned(const Track& t, double gap_s, std::uint32_t update) const {
+  const WindModel wind = wind_.view();
+  const Wind w = wind_nominal_at(wind.nominal, t.state.z_m, static_cast<real>(update) * model_.dt_s);
+  const AeroConfig cfg = aero_config_for(model_.approach, t.role, arrival_rwy_, t.state);
+  return step_dynamics(perf(t), cfg, t.state, hold(t).front(), w, static_cast<real>(gap_s)).next;
+}
+
 std::vector<Control> AdvisoryBuilder::hold(const Track& t) const {
   const PerformanceParams& p = perf(t);
   const AircraftState& s = t.state;

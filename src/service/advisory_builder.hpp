@@ -31,6 +31,10 @@ class AdvisoryBuilder {
   /// whose thrust balances drag at the current state (clipped to idle..max).
   std::vector<Control> hold(const Track& t) const;
 
+  /// The aircraft `gap_s` after its sample, flying hold() in the forecast wind at update
+  /// `update`'s time, as a fallback is predicted (common_instant.hpp).
+  AircraftState dead_reckoned(const Track& t, double gap_s, std::uint32_t update) const;
+
   const ModelSettings& model() const { return model_; }
 
  private:

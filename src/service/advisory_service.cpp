@@ -216,7 +216,9 @@ void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& heard, s
   const int unadvised = static_cast<int>(heard.size() - all_tracks.size());
   // One instant for all (common_instant.hpp); a gap beyond the staleness limit cannot occur
   // among active tracks, and is not extrapolated further.
-  const std::size_t late = bring_to_common_instant(all_tracks, config_.picture.stale_after_s);
+  const std::size_t late = bring_to_common_instant(
+      all_tracks, config_.picture.stale_after_s,
+      [this, k](const Track& t, double gap_s) { return builder_->dead_reckoned(t, gap_s, k); });
   if (late > 0) spdlog::debug("update {}: {} aircraft dead-reckoned to the newest sample's time", k, late);
   // The problem holds at most kMaxAircraft; the rest get hold advisories (priority.hpp).
   std::vector<AircraftState> states;

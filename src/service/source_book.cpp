@@ -43,22 +43,32 @@ SourceBook::Source& SourceBook::source(const std::string& id, Time at) {
   return it->second;
 }
 
+std::string SourceBook::rate_reason() const {
+  std::ostringstream o;
+  o << "the source brings new ids faster than " << limits_.new_ids_per_s << " per second";
+  return o.str();
+}
+
+void SourceBook::count_new_id(Source& s, Time at, bool toward_probation) {
+  s.tokens = tokens_at(s, at) - 1.0;
+  s.refilled_at = at;
+  if (!toward_probation) return;
+  s.recent_new_ids = recent_new_ids_at(s, at) + 1.0;
+  s.recent_at = at;
+}
+
 std::optional<std::string> SourceBook::admit_new_id(const std::string& id, Time at, bool* newly_over) {
   *newly_over = false;
   if (!knows(id) && sources_.size() >= limits_.max_sources) {
     return "more than " + std::to_string(limits_.max_sources) + " sources";
   }
   Source& s = source(id, at);
-  s.tokens = tokens_at(s, at);
-  s.refilled_at = at;
   std::string why;
   if (s.stats.aircraft >= limits_.max_aircraft) {
     why = "the source holds " + std::to_string(s.stats.aircraft) + " aircraft, the limit is " +
           std::to_string(limits_.max_aircraft);
-  } else if (s.tokens < 1.0) {
-    std::ostringstream o;
-    o << "the source brings new ids faster than " << limits_.new_ids_per_s << " per second";
-    why = o.str();
+  } else if (tokens_at(s, at) < 1.0) {
+    why = rate_reason();
   } else if (s.stats.over_limit) {
     why = "the source went over a limit before";
   }
@@ -67,11 +77,9 @@ std::optional<std::string> SourceBook::admit_new_id(const std::string& id, Time 
     s.stats.over_limit = true;
     return why;
   }
-  s.tokens -= 1.0;
-  if (!heard_at_startup(s) || at - s.first_heard >= probation()) {
-    s.recent_new_ids = recent_new_ids_at(s, at) + 1.0;
-    s.recent_at = at;
-  }
+  // A source heard at start-up brings its picture at once: only its later ids count for
+  // probation (the tokens count them all).
+  count_new_id(s, at, !heard_at_startup(s) || at - s.first_heard >= probation());
   return std::nullopt;
 }
 
@@ -99,18 +107,10 @@ std::optional<std::string> SourceBook::rejected(const std::string& id, Time at, 
   // a quiet feed (its trust decays while the service is not hearing it, and it came back
   // trusted after a stall of the reader) nor keep its tokens.
   if (new_id_off_clock) {
-    src.recent_new_ids = recent_new_ids_at(src, at) + 1.0;
-    src.recent_at = at;
-    src.tokens = tokens_at(src, at) - 1.0;
-    src.refilled_at = at;
+    count_new_id(src, at, true);
     if (src.tokens < 0.0) {
       src.tokens = 0.0;
-      if (!src.stats.over_limit) {
-        std::ostringstream o;
-        o << "the source brings new ids faster than " << limits_.new_ids_per_s
-          << " per second (counting those behind or ahead of the service's clock)";
-        newly_over = o.str();
-      }
+      if (!src.stats.over_limit) newly_over = rate_reason() + " (counting those behind or ahead of the service's clock)";
       src.stats.over_limit = true;
     }
   }

@@ -103,6 +103,10 @@ class SourceBook {
   /// Its tokens at `at` (refilled at the rate, capped: max_aircraft while joining, then burst_ids).
   double tokens_at(const Source& s, Time at) const;
   double recent_new_ids_at(const Source& s, Time at) const;
+  /// A new id brought (admitted, or rejected off the clock): spends a token (it may go
+  /// below zero: the caller judges) and, when `toward_probation`, counts for probation.
+  void count_new_id(Source& s, Time at, bool toward_probation);
+  std::string rate_reason() const;
   bool heard_at_startup(const Source& s) const { return s.trusted_at_join; }
 
   SourceLimits limits_;
