@@ -31,6 +31,9 @@
   stale shared-memory port until its participant lease expires, so a restarted service got
   no states for that long (3.3 s measured with the 3 s lease below; 20 s with the default
   lease), against about 0.2 s over UDP. At these data rates UDP costs nothing that matters.
+  Data sharing (Fast DDS's zero-copy between processes of one host) is off on every endpoint,
+  in code (src/adapters/dds/endpoints.cpp): a peer killed while it held one of its
+  interprocess mutexes made the service terminate.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>

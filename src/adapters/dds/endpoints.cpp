@@ -93,6 +93,13 @@ eprosima::fastrtps::Duration_t seconds(double s) { return eprosima::fastrtps::Du
 
 template <class Qos>
 void apply(const EndpointQos& q, Qos& qos) {
+  // Data sharing off on every endpoint (Fast DDS turns it on by itself between processes of
+  // one host for types of bounded size): its segments are guarded by interprocess mutexes,
+  // and a peer killed while it held one made the service's reader throw "Interprocess mutex
+  // timeout when locking. Possible deadlock: owner died" and terminate (seen with a lockstep
+  // source killed by SIGKILL, ClosedLoopDds.LockstepRunAfterTheSourceWasKilled...). A source
+  // that dies must never take the service with it; samples go over UDP (qos.xml).
+  qos.data_sharing().off();
   if (q.deadline_s) {
     if (!(*q.deadline_s > 0.0)) throw std::runtime_error("dds: deadline of profile '" + q.profile + "' must be > 0 s");
     qos.deadline().period = seconds(*q.deadline_s);
