@@ -15,6 +15,7 @@ clock:
 picture:
   stale_after_s: 20       # two intervals: samples further behind the service's clock are stale, silent aircraft dropped
   future_after_s: 20      # two intervals: samples further ahead of the service's clock are rejected (future)
+  coast_s: 40             # a confirmed aircraft of a trusted source silent this long is still planned, flown on from its last state
   sources:                # per DDS writer (src/service/source_book.hpp)
     max_aircraft: 200     # aircraft held at once; also what it may bring when it joins
     new_ids_per_s: 0.5    # new ids per second after its join (30 a minute)

@@ -35,6 +35,7 @@ dds::AdvisoryMessage AdvisoryBuilder::common(const Track& t, std::uint32_t updat
   a.performance_type = t.type.model_type;
   a.flags.input_rejected = t.rejected_since_taken;
   a.flags.surrogate_type = t.type.surrogate;
+  a.flags.coasted = t.coasting;
   return a;
 }
 

@@ -132,6 +132,7 @@ void AdvisoryService::run_realtime() {
   const nanoseconds budget = duration_cast<nanoseconds>(period * config_.clock.budget_fraction);
   const nanoseconds publish = duration_cast<nanoseconds>(period * config_.clock.publish_fraction);
   const nanoseconds silence = to_wall(config_.picture.stale_after_s, config_.clock.rate);
+  const nanoseconds coast = to_wall(config_.picture.coast_s, config_.clock.rate);
   // Phase-locked to the first sample: a source on its own cycle (tma-plant, a radar) has just
   // sent, so each update solves on fresh states and publishes before the next cycle.
   UpdateClock clock(period, steady_clock::now() + duration_cast<nanoseconds>(period * config_.clock.phase_fraction));
@@ -140,7 +141,7 @@ void AdvisoryService::run_realtime() {
     if (tick.skipped > 0) spdlog::warn("update loop fell behind: {} ticks skipped", tick.skipped);
     missed_ticks_ = clock.skipped_total();
     if (stop_.wait_until(tick.at)) return;
-    update(static_cast<std::uint32_t>(tick.index), picture_->take_active(tick.at, silence), tick.at + budget,
+    update(static_cast<std::uint32_t>(tick.index), picture_->take_active(tick.at, silence, coast), tick.at + budget,
            tick.at + publish, false);
     if (options_.max_updates && updates_done_ >= *options_.max_updates) return;
   }
@@ -214,12 +215,17 @@ void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& heard, s
     if (!t.source_over_limit && !t.source_on_probation && !t.unconfirmed) all_tracks.push_back(t);
   }
   const int unadvised = static_cast<int>(heard.size() - all_tracks.size());
-  // One instant for all (common_instant.hpp); a gap beyond the staleness limit cannot occur
+  // One instant for all (common_instant.hpp); a gap beyond the coasting limit cannot occur
   // among active tracks, and is not extrapolated further.
   const std::size_t late = bring_to_common_instant(
-      all_tracks, config_.picture.stale_after_s,
+      all_tracks, config_.picture.coast_s,
       [this, k](const Track& t, double gap_s) { return builder_->dead_reckoned(t, gap_s, k); });
   if (late > 0) spdlog::debug("update {}: {} aircraft dead-reckoned to the newest sample's time", k, late);
+  const auto coasting = std::count_if(all_tracks.begin(), all_tracks.end(), [](const Track& t) { return t.coasting; });
+  if (coasting > 0) {
+    spdlog::info("update {}: {} aircraft not heard for over {} s, planned from their last state flown on (coasting)",
+                 k, coasting, config_.picture.stale_after_s);
+  }
   // The problem holds at most kMaxAircraft; the rest get hold advisories (priority.hpp).
   std::vector<AircraftState> states;
   states.reserve(all_tracks.size());

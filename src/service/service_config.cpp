@@ -46,6 +46,9 @@ PictureSettings read_picture(config::ConfigNode n, double interval_s, double rat
   PictureSettings p;
   p.stale_after_s = n.number("stale_after_s", 2.0 * interval_s, 0.1, 3600.0);
   p.future_after_s = n.number("future_after_s", 2.0 * interval_s, 0.1, 3600.0);
+  // Two more intervals: the longest stall of the states reader seen under a flood on two
+  // cores was about three intervals at K = 20.
+  p.coast_s = n.number("coast_s", p.stale_after_s + 2.0 * interval_s, p.stale_after_s, 3600.0);
   p.rate = rate;
   p.sources = read_source_limits(n.child("sources"), interval_s);
   n.finish();

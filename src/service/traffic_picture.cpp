@@ -206,7 +206,8 @@ void TrafficPicture::remove(const std::string& id) {
   if (it != tracks_.end()) erase_track(it);
 }
 
-std::vector<Track> TrafficPicture::take_active(SteadyTime now, std::chrono::nanoseconds max_silence) {
+std::vector<Track> TrafficPicture::take_active(SteadyTime now, std::chrono::nanoseconds max_silence,
+                                               std::chrono::nanoseconds coast) {
   std::lock_guard<std::mutex> lock(mutex_);
   // Per source: tracks heard once, and confirmed ones (Track::unconfirmed).
   std::map<std::string, std::pair<std::uint32_t, std::uint32_t>> once_and_confirmed;
@@ -223,12 +224,16 @@ std::vector<Track> TrafficPicture::take_active(SteadyTime now, std::chrono::nano
       erase_track(it++);
       continue;
     }
-    if (silence <= max_silence) {
-      out.push_back(it->second);
-      out.back().source_over_limit = book_.over_limit(it->second.source);
-      out.back().source_on_probation = book_.on_probation(it->second.source, now);
-      const auto& c = once_and_confirmed[it->second.source];
-      out.back().unconfirmed = it->second.samples < 2 && c.first > c.second + allowance;
+    const Track& t = it->second;
+    const bool over = book_.over_limit(t.source), probation = book_.on_probation(t.source, now);
+    const bool coasts = silence > max_silence && silence <= coast && t.samples >= 2 && !over && !probation;
+    if (silence <= max_silence || coasts) {
+      out.push_back(t);
+      out.back().source_over_limit = over;
+      out.back().source_on_probation = probation;
+      const auto& c = once_and_confirmed[t.source];
+      out.back().unconfirmed = t.samples < 2 && c.first > c.second + allowance;
+      out.back().coasting = coasts;
       it->second.rejected_since_taken = false;
     }
     ++it;

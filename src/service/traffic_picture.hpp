@@ -41,6 +41,10 @@ struct PictureSettings {
   /// A sample behind the service's clock by more than this (source seconds) is stale; an
   /// aircraft not heard from for this long (wall time, scaled by 1/K) leaves the active set.
   double stale_after_s = 20.0;
+  /// A confirmed track of a trusted source silent for longer than stale_after_s is still
+  /// planned, from its last state flown on (Track::coasting), until it has been silent this
+  /// long (source seconds; not below stale_after_s).
+  double coast_s = 40.0;
   /// A sample ahead of the service's clock by more than this (source seconds) is future.
   double future_after_s = 20.0;
   /// K, source seconds per wall second (the service's clock rate).
@@ -85,6 +89,13 @@ struct Track {
   /// confirms it; a real feed's new aircraft (a few at a time, beside many confirmed ones)
   /// are advised at once.
   bool unconfirmed = false;
+  /// Set by take_active: not heard for longer than the staleness limit, but a confirmed
+  /// track of a trusted source, within PictureSettings::coast_s. The service plans it from
+  /// its last state flown on, as a surveillance tracker coasts a track through missed
+  /// plots: a states reader starved for a second by a flood (issue 22; seen on a 2-core CI
+  /// machine: every real aircraft unadvised for two updates) must not leave real aircraft
+  /// without advice while their feed is fine.
+  bool coasting = false;
 };
 
 class TrafficPicture {
@@ -113,8 +124,11 @@ class TrafficPicture {
   std::optional<double> clock_now_s(SteadyTime at) const;
 
   /// Aircraft heard within `max_silence` of `now`, in first-seen order; clears their
-  /// rejected-since flags. Aircraft silent for much longer are forgotten.
-  std::vector<Track> take_active(SteadyTime now, std::chrono::nanoseconds max_silence);
+  /// rejected-since flags. Aircraft silent for much longer are forgotten. Confirmed tracks
+  /// (two samples or more) of a source within its limits and off probation that have been
+  /// silent longer, but not longer than `coast`, are taken too, marked Track::coasting.
+  std::vector<Track> take_active(SteadyTime now, std::chrono::nanoseconds max_silence,
+                                 std::chrono::nanoseconds coast = std::chrono::nanoseconds::zero());
 
   /// Lockstep: the tracks of `ids` in that order, each with a sample at `time_s` (tracks
   /// missing or at another time are left out). Clears their rejected-since flags.

@@ -165,6 +165,7 @@ AdvisoryMessage sample_advisory(int steps) {
   a.flags.fallback = true;
   a.flags.predicted_conflict = true;
   a.flags.surrogate_type = true;
+  a.flags.coasted = true;
   a.iterations = 16;
   a.performance_type = "A320";
   return a;
@@ -193,6 +194,7 @@ TEST(DdsAdvisoryConversion, RoundTripIsExactAndNextIsTheFirstStep) {
   EXPECT_TRUE(b.flags.fallback);
   EXPECT_TRUE(b.flags.predicted_conflict);
   EXPECT_TRUE(b.flags.surrogate_type);
+  EXPECT_TRUE(b.flags.coasted);
   EXPECT_FALSE(b.flags.no_feasible_plan);
   EXPECT_EQ(b.iterations, 16);
   EXPECT_EQ(b.performance_type, "A320");

@@ -105,9 +105,14 @@ Outcome run_with(int domain, const Expected& e, int hostile_writers, const Attac
   o.plant_rc = plant_rc.value_or(-1);
   if (hostile) o.hostile_written = hostile->written();
   o.service_peak_rss_mib = peak_rss_mib(advisord->pid());
-  hostile.reset();
+  // The service goes first: deleting fifty writers of thousands of instances each, at the
+  // hostile thread's low priority, while the service was still matched and taking their
+  // unregistrations, took over two minutes on a loaded machine (seen twice).
   advisord->signal(SIGINT);
   EXPECT_TRUE(advisord->wait_for_exit(20s)) << advisord->output();
+  const auto teardown = Clock::now();
+  hostile.reset();
+  std::cout << "hostile source deleted in " << std::chrono::duration<double>(Clock::now() - teardown).count() << " s\n";
   o.service_output = advisord->output();
   o.statuses = display.status.items();
   o.advised = display.advised_per_update();

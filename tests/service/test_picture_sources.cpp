@@ -263,6 +263,29 @@ TEST_F(SourcesTest, OnceHeardIdsOfASourceOfThemAreNotAdvisedUntilConfirmed) {
   EXPECT_TRUE(f["G3"].second);
 }
 
+// A states reader starved by a flood leaves a good feed's aircraft silent for a while: its
+// confirmed tracks are still taken, marked coasting, until the coasting limit; a once-heard
+// track, and the tracks of a source on probation, are not.
+TEST_F(SourcesTest, ConfirmedTracksOfATrustedSourceCoastThroughASilenceUntilTheLimit) {
+  plant_cycle(0);
+  plant_cycle(1);
+  ASSERT_FALSE(picture.offer(sample("ONCE", 10.0, "plant"), t0 + 1s));
+  ASSERT_FALSE(picture.offer(sample("L0", 10.0, "late"), t0 + 1s));
+  ASSERT_FALSE(picture.offer(sample("L0", 12.0, "late"), t0 + 1200ms));  // on probation until t0 + 4 s
+  const auto taken = [&](SteadyTime now, std::chrono::nanoseconds coast) {
+    std::map<std::string, bool> c;  // id -> coasting
+    for (const Track& t : picture.take_active(now, 2s, coast)) c[t.id] = t.coasting;
+    return c;
+  };
+  EXPECT_TRUE(taken(t0 + 3500ms, 0s).empty());  // no coasting: all silent beyond 2 s
+  const std::map<std::string, bool> coasting = taken(t0 + 3500ms, 4s);
+  EXPECT_EQ(coasting, (std::map<std::string, bool>{{"P0", true}, {"P1", true}, {"P2", true}}));
+  EXPECT_TRUE(taken(t0 + 5500ms, 4s).empty());  // silent for 4.5 s: beyond the limit
+  // Heard again: taken as heard, not coasting.
+  plant_cycle(6);
+  EXPECT_FALSE(taken(t0 + 6s, 4s).at("P0"));
+}
+
 // A feed restarted (a new writer) after its last run disposed of every aircraft is the only
 // source with traffic: trusted at once, not put on probation.
 TEST_F(SourcesTest, ASourceJoiningAnEmptyPictureIsTrustedAtOnce) {

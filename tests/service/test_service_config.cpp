@@ -24,6 +24,7 @@ TEST(ServiceConfig, TheShippedConfigLoads) {
   EXPECT_EQ(c.dds.topics.advisories, "tma/advisories");
   EXPECT_DOUBLE_EQ(c.picture.stale_after_s, 20.0);
   EXPECT_DOUBLE_EQ(c.picture.future_after_s, 20.0);
+  EXPECT_DOUBLE_EQ(c.picture.coast_s, 40.0);
   EXPECT_EQ(c.picture.sources.max_aircraft, 200u);
   EXPECT_DOUBLE_EQ(c.picture.sources.new_ids_per_s, 0.5);
   EXPECT_DOUBLE_EQ(c.picture.sources.probation_s, 30.0);
@@ -62,6 +63,21 @@ TEST(ServiceConfig, OutOfRangeAndInconsistentValuesAreRejected) {
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("clock.publish_fraction"), std::string::npos) << e.what();
   }
+}
+
+// Coasting shorter than the staleness limit would drop a track before it could coast.
+TEST(ServiceConfig, CoastingBelowTheStalenessLimitNamesKeyAndRange) {
+  const std::string path = write_temp("svc_coast.yaml", base() + "picture: {stale_after_s: 30, coast_s: 25}\n");
+  try {
+    load_service_config(path);
+    FAIL() << "no error";
+  } catch (const config::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("picture.coast_s"), std::string::npos) << what;
+    EXPECT_NE(what.find("30"), std::string::npos) << what;  // its lower bound, stale_after_s
+  }
+  const std::string recorded = write_temp("svc_coast_default.yaml", base() + "picture: {stale_after_s: 150}\n");
+  EXPECT_DOUBLE_EQ(load_service_config(recorded).picture.coast_s, 170.0);  // two intervals more
 }
 
 TEST(ServiceConfig, SourceLimitsOutOfRangeNameFileKeyAndRange) {

@@ -5,8 +5,18 @@
   resource limits) and never unregister, as a flooding vendor's feed would. Matched by the
   service's states reader (RELIABLE, TRANSIENT_LOCAL, the liveliness lease and Deadline the
   reader asks for).
+
+  Intra-process delivery off: this participant lives in the test process beside the test's
+  display participant, and with Fast DDS's default (FULL) deleting the hostile writers
+  deadlocked now and then on a loaded machine (the writer-liveliness listener, delivering
+  within the process, waited on the discovery mutex while a writer's destructor waited on
+  the event thread; seen with gdb, the test hung until killed). The setting is the
+  process's, from when this file is loaded on; over UDP both peers work as any two hosts'.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <library_settings>
+    <intraprocess_delivery>OFF</intraprocess_delivery>
+  </library_settings>
   <profiles>
     <transport_descriptors>
       <transport_descriptor>

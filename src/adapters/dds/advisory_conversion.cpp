@@ -96,6 +96,7 @@ tma_idl::Advisory to_idl(const AdvisoryMessage& m) {
   a.flags().input_rejected(m.flags.input_rejected);
   a.flags().surrogate_type(m.flags.surrogate_type);
   a.flags().stopped_early(m.flags.stopped_early);
+  a.flags().coasted(m.flags.coasted);
   a.iterations(static_cast<std::uint16_t>(std::clamp(m.iterations, 0, 65535)));
   a.performance_type(m.performance_type);
   return a;
@@ -139,6 +140,7 @@ AdvisoryMessage from_idl(const tma_idl::Advisory& a) {
   m.flags.input_rejected = a.flags().input_rejected();
   m.flags.surrogate_type = a.flags().surrogate_type();
   m.flags.stopped_early = a.flags().stopped_early();
+  m.flags.coasted = a.flags().coasted();
   m.iterations = a.iterations();
   m.performance_type = a.performance_type().to_string();
   return m;

@@ -90,6 +90,7 @@ struct AdvisoryFlags {
   bool input_rejected = false;
   bool surrogate_type = false;
   bool stopped_early = false;
+  bool coasted = false;  ///< planned from its last state flown on (Track::coasting)
 };
 
 /// The advice for one aircraft (idl/advisory.idl).
