@@ -87,6 +87,22 @@ TEST_F(BuilderTest, HoldKeepsHeadingAltitudeAndSpeed) {
   EXPECT_GT(a.trajectory[0].thrust_n, 0.0);
 }
 
+// A late or coasting track is flown on with the model (common_instant.hpp): the hold's
+// controls, in the forecast wind (calm here), for the gap; its advisory says it coasted.
+TEST_F(BuilderTest, ALateTrackIsFlownOnHoldingForTheGapAndACoastedOneIsFlagged) {
+  Track t = cruising("A", 1000.0f);
+  const AircraftState on = builder.dead_reckoned(t, 7.5, 3);
+  EXPECT_NEAR(on.x_m, 1000.0f + 120.0f * 7.5f, 2.0f);  // east (chi 0) at its airspeed
+  EXPECT_NEAR(on.y_m, 0.0f, 1e-3f);
+  EXPECT_NEAR(on.z_m, 3000.0f, 0.5f);
+  EXPECT_NEAR(on.tas_mps, 120.0f, 0.5f);
+  EXPECT_NEAR(on.chi_rad, 0.0f, 1e-6f);
+  EXPECT_LT(on.mass_kg, t.state.mass_kg);  // it burnt fuel on the way
+  EXPECT_FALSE(builder.fallback(t, builder.hold(t), dds::PlanSource::Hold, 3).flags.coasted);
+  t.coasting = true;
+  EXPECT_TRUE(builder.fallback(t, builder.hold(t), dds::PlanSource::Hold, 3).flags.coasted);
+}
+
 TEST_F(BuilderTest, PredictedConflictsAreFlaggedOnBothAircraft) {
   std::vector<dds::AdvisoryMessage> adv;
   for (auto [id, x] : {std::pair<const char*, real>{"A", 0.0f}, {"B", 2000.0f}, {"C", 60000.0f}}) {
