@@ -95,11 +95,21 @@ dds::AdvisoryMessage AdvisoryBuilder::fallback(const Track& t, const std::vector
   return a;
 }
 
-AircraftState AdvisoryBuilder::dead_reckoned(const Track& t, double gap_s, std::uint32_t update) const {
+AircraftState AdvisoryBuilder::dead_reckoned(const Track& t, double gap_s, std::uint32_t update,
+                                            const std::optional<std::vector<Control>>& flown) const {
   const WindModel wind = wind_.view();
-  const Wind w = wind_nominal_at(wind.nominal, t.state.z_m, static_cast<real>(update) * model_.dt_s);
-  const AeroConfig cfg = aero_config_for(model_.approach, t.role, arrival_rwy_, t.state);
-  return step_dynamics(perf(t), cfg, t.state, hold(t).front(), w, static_cast<real>(gap_s)).next;
+  const std::vector<Control> controls = flown && !flown->empty() ? *flown : hold(t);
+  AircraftState s = t.state;
+  double left_s = gap_s;
+  // One model step at a time, as the plant and the prediction fly: a turn is a turn.
+  for (std::size_t j = 0; left_s > 1e-6; ++j) {
+    const real dt = static_cast<real>(std::min(left_s, static_cast<double>(model_.dt_s)));
+    const Wind w = wind_nominal_at(wind.nominal, s.z_m, static_cast<real>(update) * model_.dt_s);
+    const AeroConfig cfg = aero_config_for(model_.approach, t.role, arrival_rwy_, s);
+    s = step_dynamics(perf(t), cfg, s, controls[std::min(j, controls.size() - 1)], w, dt).next;
+    left_s -= static_cast<double>(dt);
+  }
+  return s;
 }
 
 std::vector<Control> AdvisoryBuilder::hold(const Track& t) const {

@@ -5,6 +5,7 @@
 /// predicted forward with the model and the nominal wind. Adds thrust in newtons (SPEC C6)
 /// and the controller's terms (heading, altitude, speed, vertical rate for the next interval).
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "adapters/dds/messages.hpp"
@@ -31,9 +32,13 @@ class AdvisoryBuilder {
   /// whose thrust balances drag at the current state (clipped to idle..max).
   std::vector<Control> hold(const Track& t) const;
 
-  /// The aircraft `gap_s` after its sample, flying hold() in the forecast wind at update
-  /// `update`'s time, as a fallback is predicted (common_instant.hpp).
-  AircraftState dead_reckoned(const Track& t, double gap_s, std::uint32_t update) const;
+  /// The aircraft `gap_s` after its sample in the forecast wind at update `update`'s time
+  /// (common_instant.hpp), flying `flown` (the controls of its advice from the sample's
+  /// time on, one a step of the model's dt, the last repeated: PlanBook::flown_from), as an
+  /// aircraft that follows its advice does; without advice, hold(), as a fallback is
+  /// predicted.
+  AircraftState dead_reckoned(const Track& t, double gap_s, std::uint32_t update,
+                              const std::optional<std::vector<Control>>& flown = std::nullopt) const;
 
   const ModelSettings& model() const { return model_; }
 

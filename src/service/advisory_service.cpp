@@ -219,12 +219,20 @@ void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& heard, s
   // among active tracks, and is not extrapolated further.
   const std::size_t late = bring_to_common_instant(
       all_tracks, config_.picture.coast_s,
-      [this, k](const Track& t, double gap_s) { return builder_->dead_reckoned(t, gap_s, k); });
+      [this, k](const Track& t, double gap_s) {
+        return builder_->dead_reckoned(t, gap_s, k, plans_.flown_from(t.id, t.time_s, config_.solver.model.dt_s));
+      });
   if (late > 0) spdlog::debug("update {}: {} aircraft dead-reckoned to the newest sample's time", k, late);
-  const auto coasting = std::count_if(all_tracks.begin(), all_tracks.end(), [](const Track& t) { return t.coasting; });
-  if (coasting > 0) {
-    spdlog::info("update {}: {} aircraft not heard for over {} s, planned from their last state flown on (coasting)",
-                 k, coasting, config_.picture.stale_after_s);
+  std::string coasting;
+  int coasting_count = 0;
+  for (const Track& t : all_tracks) {
+    if (!t.coasting) continue;
+    if (++coasting_count <= 8) coasting += (coasting.empty() ? "" : " ") + log_text(t.id);
+  }
+  if (coasting_count > 0) {
+    spdlog::info("update {}: {} aircraft not heard for over {} s, planned from their last state flown on "
+                 "(coasting): {}{}", k, coasting_count, config_.picture.stale_after_s, coasting,
+                 coasting_count > 8 ? " ..." : "");
   }
   // The problem holds at most kMaxAircraft; the rest get hold advisories (priority.hpp).
   std::vector<AircraftState> states;
@@ -264,7 +272,7 @@ void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& heard, s
     if (solved && plan_of[i] >= 0) {
       const AircraftPlan& plan = out->result.plans[static_cast<std::size_t>(plan_of[i])];
       advisories.push_back(builder_->solved(t, plan, k, out->result));
-      plans_.record(t.id, k, plan.controls);
+      plans_.record(t.id, k, t.time_s, plan.controls);
       ++status.solved_advisories;
       continue;
     }

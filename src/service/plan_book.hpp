@@ -17,11 +17,18 @@ namespace tma::service {
 
 class PlanBook {
  public:
-  void record(const std::string& id, std::uint32_t update, std::vector<Control> controls);
+  /// The plan solved for `id` at `update` from its state at `valid_from_s` (source time).
+  void record(const std::string& id, std::uint32_t update, double valid_from_s, std::vector<Control> controls);
 
   /// The plan of `id` shifted to `update` (H controls), or none when there is none or it is
   /// used up.
   std::optional<std::vector<Control>> shifted(const std::string& id, std::uint32_t update) const;
+
+  /// The controls `id` flies from source time `time_s` on, steps of `dt_s` (H controls,
+  /// the last repeated): what an aircraft that follows its advice flies while it is not
+  /// heard (common_instant.hpp). None when there is no plan, or it starts after `time_s`
+  /// or is used up by then.
+  std::optional<std::vector<Control>> flown_from(const std::string& id, double time_s, double dt_s) const;
 
   /// Forgets aircraft that are not in `ids` (landed, exited, lost).
   void keep_only(const std::vector<std::string>& ids);
@@ -32,6 +39,7 @@ class PlanBook {
  private:
   struct Entry {
     std::uint32_t update = 0;
+    double valid_from_s = 0;
     std::vector<Control> controls;
   };
   std::map<std::string, Entry> plans_;

@@ -22,7 +22,7 @@ std::vector<Control> plan(int h) {
 
 TEST(PlanBook, APlanShiftsOneStepPerUpdateRepeatingItsLastControl) {
   PlanBook book;
-  book.record("A", 10, plan(6));
+  book.record("A", 10, 100.0, plan(6));
   const auto same = book.shifted("A", 10);
   ASSERT_TRUE(same);
   EXPECT_FLOAT_EQ((*same)[0].throttle, 0.0f);
@@ -39,6 +39,21 @@ TEST(PlanBook, APlanShiftsOneStepPerUpdateRepeatingItsLastControl) {
   EXPECT_FALSE(book.shifted("A", 11));
 }
 
+// A track not heard since its sample at 120 s flies its advice from there: the plan solved
+// from 100 s moved on two steps of 10 s.
+TEST(PlanBook, AnAircraftNotHeardFliesItsPlanFromItsLastSamplesTime) {
+  PlanBook book;
+  book.record("A", 10, 100.0, plan(6));
+  const auto from = book.flown_from("A", 120.0, 10.0);
+  ASSERT_TRUE(from);
+  EXPECT_FLOAT_EQ((*from)[0].throttle, 0.2f);
+  EXPECT_FLOAT_EQ((*from)[5].throttle, 0.5f);
+  EXPECT_FLOAT_EQ((*book.flown_from("A", 119.6, 10.0))[0].throttle, 0.2f);  // the source's rounding
+  EXPECT_FALSE(book.flown_from("A", 90.0, 10.0));   // before the plan
+  EXPECT_FALSE(book.flown_from("A", 160.0, 10.0));  // used up
+  EXPECT_FALSE(book.flown_from("B", 120.0, 10.0));
+}
+
 class BuilderTest : public ::testing::Test {
  protected:
   Airport airport = config::load_airport_config(std::string(TMA_SOURCE_DIR) + "/config/airports/report_tma.yaml");
@@ -50,6 +65,7 @@ class BuilderTest : public ::testing::Test {
   }();
   AdvisoryBuilder builder{model, {a320_performance()}, airport.runway("27").frame(), calm};
 
+  real hold_throttle(const Track& t) const { return builder.hold(t).front().throttle; }
   Track cruising(const std::string& id, real x_m) const {
     Track t;
     t.id = id;
@@ -98,6 +114,12 @@ TEST_F(BuilderTest, ALateTrackIsFlownOnHoldingForTheGapAndACoastedOneIsFlagged) 
   EXPECT_NEAR(on.tas_mps, 120.0f, 0.5f);
   EXPECT_NEAR(on.chi_rad, 0.0f, 1e-6f);
   EXPECT_LT(on.mass_kg, t.state.mass_kg);  // it burnt fuel on the way
+  // Following its advice, a left bank, it turns left (north) instead of flying straight on.
+  const std::vector<Control> left(6, Control{hold_throttle(t), 20.0f * kDegToRad, 0.0f});
+  const AircraftState turned = builder.dead_reckoned(t, 20.0, 3, left);
+  EXPECT_GT(turned.chi_rad, 0.1f);
+  EXPECT_GT(turned.y_m, 100.0f);
+  EXPECT_LT(turned.x_m, on.x_m + 120.0f * 12.5f);
   EXPECT_FALSE(builder.fallback(t, builder.hold(t), dds::PlanSource::Hold, 3).flags.coasted);
   t.coasting = true;
   EXPECT_TRUE(builder.fallback(t, builder.hold(t), dds::PlanSource::Hold, 3).flags.coasted);
