@@ -46,7 +46,15 @@ model:
     departure: {bearing: 0.4, fuel: 0.1, altitude: 0.25, speed: 0.25}
   # A speed error of 25 m/s scores 0 (SPEC E8's 50 let arrivals keep 250 kt too long and
   # meet the gate too fast).
-  scales: {speed_mps: 25}
+  # The heading term reaches 0 at 45 deg off the guidance (costs/arrival_heading.hpp; the
+  # report's 180 made a 3 deg error cost 1.7 % of the term, under the wind's noise between
+  # particles: arrivals banked a few degrees either way on straight legs and turned up to
+  # 106 deg more than their reference paths; at 45, 63-69 on the report's and Gatwick's 12
+  # singles, time and fuel as before; 20 and 30 did worse, 60 unevenly). The mixed scenario
+  # pays a little for it (120 -> 132 steps, seed 1, no loss): test.yaml, with its 6-step
+  # horizon, keeps 180 (at 45 its 10 seeds took up to 271 steps, arrivals 1.75 times their
+  # references; half-sharpened, one seed lost separation).
+  scales: {speed_mps: 25, heading_deg: 45}
   # Plans sat at exactly 3 NM and the plant's own wind closed the gap now and then (one
   # loss in 10 seeds of the mixed scenario); a 0.25 NM planning buffer removed it and saved
   # fuel. The plant and every report measure the 3 NM minimum itself.

@@ -125,6 +125,8 @@ struct SmoothnessScales {
 struct CostScales {
   real speed_mps = 50.0f;
   real descent_rad = 10.0f * kDegToRad;
+  /// Heading error at which the arrival heading term reaches 0 (the report: pi, SPEC E8).
+  real heading_rad = kPi;
 };
 
 /// Which arrival guidance the heading term follows (flow_field.hpp).

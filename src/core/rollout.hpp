@@ -128,7 +128,7 @@ TMA_HD inline bool accumulate_step_terms(const ProblemView& pv, const AircraftTa
   const ModelSettings& m = pv.model;
   if (t.role == Role::Arrival) {
     const FlowSample flow = flow_sample_at(pv.arrival_runway, m.flow, s.x_m, s.y_m);
-    sums.a += arrival_heading_score(pv.arrival_runway, flow, s.chi_rad);
+    sums.a += arrival_heading_score(pv.arrival_runway, flow, s.chi_rad, m.scales.heading_rad);
     if (m.profile.enabled) {
       sums.b += profile_height_score(t.profile, flow.distance_m, s.z_m, m.profile.angle_scale_rad,
                                      m.profile.error_distance_max_m);

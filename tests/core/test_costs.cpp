@@ -65,6 +65,19 @@ TEST(ArrivalHeading, OneAlongFlowZeroAgainst) {
   EXPECT_NEAR(arrival_heading_score(f, 15000.0f, x, y, flow + 0.5f * kPi), 0.5f, 1e-4f);
 }
 
+// A scale under pi (config/solver/cpu.yaml's 45 deg) makes small heading errors cost more:
+// half the term at half the scale, nothing from the scale on, either side.
+TEST(ArrivalHeading, ASmallerScaleMakesSmallErrorsCostMore) {
+  const RunwayFrame f = make_runway_frame(1500, 0, kPi);
+  const FlowSample flow = flow_sample_at(f, 15000.0f, 12000.0f, 5000.0f);
+  const real on = flow_heading_local(f, flow), scale = 45.0f * kDegToRad;
+  EXPECT_NEAR(arrival_heading_score(f, flow, on + 0.5f * scale, scale), 0.5f, 1e-4f);
+  EXPECT_NEAR(arrival_heading_score(f, flow, on - 0.5f * scale, scale), 0.5f, 1e-4f);
+  EXPECT_EQ(arrival_heading_score(f, flow, on + 2.0f * scale, scale), 0.0f);
+  EXPECT_NEAR(arrival_heading_score(f, flow, on + 3.0f * kDegToRad, scale), 1.0f - 3.0f / 45.0f, 1e-4f);
+  EXPECT_NEAR(arrival_heading_score(f, flow, on + 3.0f * kDegToRad), 1.0f - 3.0f / 180.0f, 1e-4f);  // the report's
+}
+
 TEST(DescentAngle, OneOnNominalPathZeroAtScale) {
   const RunwayFrame f = make_runway_frame(0, 0, kPi);
   const real glide = 3.0f * kDegToRad, scale = 10.0f * kDegToRad;

@@ -27,7 +27,7 @@ TMA_HD inline ProbeOutput probe_one(const PerformanceParams& p, const ModelSetti
   const FlowSample fs = flow_sample_at(f, m.flow, in.state.x_m, in.state.y_m);
   o.flow_heading = fs.heading;
   o.flow_distance_m = fs.distance_m;
-  o.heading_score = arrival_heading_score(f, fs, in.state.chi_rad);
+  o.heading_score = arrival_heading_score(f, fs, in.state.chi_rad, m.scales.heading_rad);
   o.descent_score = descent_angle_score(fs, in.state.z_m, m.landing.glide_rad, m.scales.descent_rad);
   o.bearing_score = departure_bearing_score(in.state.x_m, in.state.y_m, in.desired_bearing_rad);
   o.speed_score = speed_score(in.state.tas_mps, 128.6f, m.scales.speed_mps);

@@ -129,6 +129,7 @@ void read_smoothness(ConfigNode n, SmoothnessScales& s) {
 void read_scales(ConfigNode n, CostScales& s) {
   read_real(n, "speed_mps", s.speed_mps, 1, 200);
   read_deg(n, "descent_deg", s.descent_rad, 0.5, 45);
+  read_deg(n, "heading_deg", s.heading_rad, 1, 180);
   n.finish();
 }
 
