@@ -7,8 +7,9 @@
 /// late and its predicted separation is off by the distance flown meanwhile (1.3 km at
 /// 130 m/s and 10 s). Such a track is flown on to the newest sample's time, as a
 /// surveillance tracker extrapolates a track between plots; the service flies it with the
-/// model (AdvisoryBuilder::dead_reckoned: "hold heading, altitude and speed" in the
-/// forecast wind).
+/// model (AdvisoryBuilder::dead_reckoned: along its last solved plan, as an aircraft that
+/// follows its advice flies, or "hold heading, altitude and speed" without one, in the
+/// forecast wind). Coasting tracks (Track::coasting) are moved the same way.
 #include <cstddef>
 #include <functional>
 #include <vector>
