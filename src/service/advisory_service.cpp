@@ -309,6 +309,7 @@ void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& heard, s
   status.advisories = static_cast<int>(advisories.size());
   status.held_over_capacity = solved ? over_capacity : 0;
   status.unadvised_aircraft = unadvised;
+  status.coasting_aircraft = coasting_count;
   status.infeasible_aircraft = solved ? out->result.infeasible_aircraft : 0;
   status.surrogate_aircraft = static_cast<int>(
       std::count_if(all_tracks.begin(), all_tracks.end(), [](const Track& t) { return t.type.surrogate; }));

@@ -228,6 +228,7 @@ TEST(DdsStatusConversion, RoundTrip) {
   m.solved_advisories = 0;
   m.held_over_capacity = 4;
   m.unadvised_aircraft = 200;
+  m.coasting_aircraft = 3;
   m.dds_rejected_samples = 11;
   m.dds_lost_samples = 12;
   m.sources = 2;
@@ -254,6 +255,7 @@ TEST(DdsStatusConversion, RoundTrip) {
   EXPECT_EQ(b.rejected.implausible, 10u);
   EXPECT_EQ(b.held_over_capacity, 4);
   EXPECT_EQ(b.unadvised_aircraft, 200);
+  EXPECT_EQ(b.coasting_aircraft, 3);
   EXPECT_EQ(b.dds_rejected_samples, 11u);
   EXPECT_EQ(b.dds_lost_samples, 12u);
   EXPECT_EQ(b.sources, 2);

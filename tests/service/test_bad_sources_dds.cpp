@@ -158,9 +158,12 @@ void expect_traffic_unharmed(const Outcome& o, const Expected& e, const std::str
   std::smatch m;
   const std::string printed =
       std::regex_search(o.plant_output, m, std::regex("total: [^;]*; [^;]*; separation losses \\d+")) ? m[0].str() : "?";
+  int coasting = 0;  // aircraft-updates advised while coasting (Track::coasting)
+  for (const dds::StatusMessage& s : o.statuses) coasting += s.coasting_aircraft;
   std::cout << "plant: " << printed << ", " << unadvised << " aircraft-steps unadvised; " << all_solved << " of "
-            << with_traffic << " updates solved for every aircraft; service peak RSS " << o.service_peak_rss_mib
-            << " MiB; " << o.seconds << " s\n";
+            << with_traffic << " updates solved for every aircraft; " << coasting
+            << " aircraft-updates coasting; service peak RSS " << o.service_peak_rss_mib << " MiB; " << o.seconds
+            << " s\n";
 }
 
 void print_rejections(const dds::StatusMessage& s, std::uint64_t written) {

@@ -16,6 +16,7 @@ std::string update_line(const dds::StatusMessage& s) {
   // Only when there is something to say: the usual line stays as it was.
   if (s.held_over_capacity > 0) line += fmt::format("  held (over capacity) {}", s.held_over_capacity);
   if (s.unadvised_aircraft > 0) line += fmt::format("  unadvised (source over limit, on probation or unconfirmed) {}", s.unadvised_aircraft);
+  if (s.coasting_aircraft > 0) line += fmt::format("  coasting {}", s.coasting_aircraft);
   if (s.sources_over_limit > 0) line += fmt::format("  sources over limit {}", s.sources_over_limit);
   if (s.dds_rejected_samples > 0 || s.dds_lost_samples > 0) {
     line += fmt::format("  dds refused {} lost {}", s.dds_rejected_samples, s.dds_lost_samples);

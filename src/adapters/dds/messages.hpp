@@ -152,6 +152,7 @@ struct StatusMessage {
   int fallback_advisories = 0;
   int held_over_capacity = 0;
   int unadvised_aircraft = 0;
+  int coasting_aircraft = 0;  ///< advised from their last state flown on (Track::coasting)
   int infeasible_aircraft = 0;
   int predicted_conflicts = 0;
   int surrogate_aircraft = 0;

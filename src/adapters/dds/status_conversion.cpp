@@ -39,6 +39,7 @@ tma_idl::ServiceStatus to_idl(const StatusMessage& m) {
   s.fallback_advisories(to_u16(m.fallback_advisories));
   s.held_over_capacity(to_u16(m.held_over_capacity));
   s.unadvised_aircraft(to_u16(m.unadvised_aircraft));
+  s.coasting_aircraft(to_u16(m.coasting_aircraft));
   s.infeasible_aircraft(to_u16(m.infeasible_aircraft));
   s.predicted_conflicts(to_u16(m.predicted_conflicts));
   s.surrogate_aircraft(to_u16(m.surrogate_aircraft));
@@ -89,6 +90,7 @@ StatusMessage from_idl(const tma_idl::ServiceStatus& s) {
   m.fallback_advisories = s.fallback_advisories();
   m.held_over_capacity = s.held_over_capacity();
   m.unadvised_aircraft = s.unadvised_aircraft();
+  m.coasting_aircraft = s.coasting_aircraft();
   m.infeasible_aircraft = s.infeasible_aircraft();
   m.predicted_conflicts = s.predicted_conflicts();
   m.surrogate_aircraft = s.surrogate_aircraft();
