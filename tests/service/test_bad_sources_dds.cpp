@@ -231,18 +231,22 @@ void flood_test(int domain, const Expected& e, int writers, const std::string& n
   print_rejections(last, o.hostile_written);
   EXPECT_GE(o.hostile_written, 10000u);
   EXPECT_EQ(last.sources_over_limit, writers);
-  // Each flooding source holds at most its 200 aircraft; every other id that reached the
-  // service was rejected for the limit (some never reach it: refused by Fast DDS, or in
-  // flight while the reader was recreated).
-  // (Flood samples that reach the service late are stale rather than over the limit.) With
-  // fifty writers in this process on 2 cores, how many of their samples reach the service
-  // at all varies (44 % to over 50 % measured): the property is that each is over its
-  // limit (above) and that what reached the service was rejected, not a share of it.
-  if (writers == 1) {
-    EXPECT_GT(last.rejected.source_limit + last.rejected.stale, o.hostile_written / 2);
-  } else {
-    EXPECT_GT(last.rejected.source_limit, static_cast<std::uint32_t>(writers));
+  // Each flooding source holds at most its 200 aircraft (picture.sources.max_aircraft) and
+  // the ids beyond were rejected for its limits. How many of the flood's samples reach the
+  // service at all depends on the machine (the hostile participant runs at nice 10 beside
+  // the service on 2 cores; the reader is recreated under it): 32 % to over 50 % measured,
+  // on the CI machine too, so the property is the limit, not a share of what was written.
+  int flooding_sources_seen = 0;
+  for (const dds::SourceStatusMessage& src : last.source_status) {
+    if (!src.over_limit) continue;
+    ++flooding_sources_seen;
+    EXPECT_LE(src.aircraft, 200u) << src.source;
+    EXPECT_GT(src.over_limit_rejected, 0u) << src.source;
   }
+  EXPECT_GE(flooding_sources_seen, std::min(writers, 15));  // the status lists the 16 with most rejections
+  EXPECT_GT(last.rejected.source_limit, static_cast<std::uint32_t>(writers));
+  std::cout << "of " << o.hostile_written << " flood samples written, " << last.rejected.source_limit + last.rejected.stale
+            << " reached the service and were rejected (source limit or stale)\n";
   EXPECT_LT(o.service_peak_rss_mib, 256.0);
 }
 
