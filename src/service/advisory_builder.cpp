@@ -101,10 +101,12 @@ AircraftState AdvisoryBuilder::dead_reckoned(const Track& t, double gap_s, std::
   const std::vector<Control> controls = flown && !flown->empty() ? *flown : hold(t);
   AircraftState s = t.state;
   double left_s = gap_s;
-  // One model step at a time, as the plant and the prediction fly: a turn is a turn.
+  const double update_time_s = static_cast<double>(update) * static_cast<double>(model_.dt_s);
+  // One model step at a time, as the plant and the prediction fly: a turn is a turn. Each
+  // step in the forecast of its own time (the gap ends at the update's time).
   for (std::size_t j = 0; left_s > 1e-6; ++j) {
     const real dt = static_cast<real>(std::min(left_s, static_cast<double>(model_.dt_s)));
-    const Wind w = wind_nominal_at(wind.nominal, s.z_m, static_cast<real>(update) * model_.dt_s);
+    const Wind w = wind_nominal_at(wind.nominal, s.z_m, static_cast<real>(update_time_s - left_s));
     const AeroConfig cfg = aero_config_for(model_.approach, t.role, arrival_rwy_, s);
     s = step_dynamics(perf(t), cfg, s, controls[std::min(j, controls.size() - 1)], w, dt).next;
     left_s -= static_cast<double>(dt);

@@ -32,8 +32,8 @@ class AdvisoryBuilder {
   /// whose thrust balances drag at the current state (clipped to idle..max).
   std::vector<Control> hold(const Track& t) const;
 
-  /// The aircraft `gap_s` after its sample in the forecast wind at update `update`'s time
-  /// (common_instant.hpp), flying `flown` (the controls of its advice from the sample's
+  /// The aircraft `gap_s` after its sample, which is `gap_s` before update `update`'s time
+  /// (common_instant.hpp), in the forecast wind of each step's time, flying `flown` (the controls of its advice from the sample's
   /// time on, one a step of the model's dt, the last repeated: PlanBook::flown_from), as an
   /// aircraft that follows its advice does; without advice, hold(), as a fallback is
   /// predicted.

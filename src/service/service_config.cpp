@@ -1,5 +1,6 @@
 #include "service_config.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "adapters/config/airport_config.hpp"
@@ -33,7 +34,7 @@ ClockSettings read_clock(config::ConfigNode n) {
 
 SourceLimits read_source_limits(config::ConfigNode n, double interval_s) {
   SourceLimits l;
-  l.probation_s = n.number("probation_s", 3.0 * interval_s, 0.0, 3600.0);
+  l.probation_s = n.number("probation_s", std::min(3.0 * interval_s, 3600.0), 0.0, 3600.0);
   l.max_aircraft = static_cast<std::uint32_t>(n.integer("max_aircraft", l.max_aircraft, 1, 5000));
   l.new_ids_per_s = n.number("new_ids_per_s", l.new_ids_per_s, 0.001, 1000.0);
   l.burst_ids = static_cast<std::uint32_t>(n.integer("burst_ids", l.burst_ids, 1, 5000));
@@ -44,11 +45,14 @@ SourceLimits read_source_limits(config::ConfigNode n, double interval_s) {
 
 PictureSettings read_picture(config::ConfigNode n, double interval_s, double rate) {
   PictureSettings p;
-  p.stale_after_s = n.number("stale_after_s", 2.0 * interval_s, 0.1, 3600.0);
-  p.future_after_s = n.number("future_after_s", 2.0 * interval_s, 0.1, 3600.0);
+  // Defaults in intervals, held inside the ranges a file may set (a long interval must not
+  // make a default that the same key would refuse).
+  constexpr double kMaxAgeS = 3600.0;
+  p.stale_after_s = n.number("stale_after_s", std::min(2.0 * interval_s, kMaxAgeS), 0.1, kMaxAgeS);
+  p.future_after_s = n.number("future_after_s", std::min(2.0 * interval_s, kMaxAgeS), 0.1, kMaxAgeS);
   // Two more intervals: the longest stall of the states reader seen under a flood on two
   // cores was about three intervals at K = 20.
-  p.coast_s = n.number("coast_s", p.stale_after_s + 2.0 * interval_s, p.stale_after_s, 3600.0);
+  p.coast_s = n.number("coast_s", std::min(p.stale_after_s + 2.0 * interval_s, kMaxAgeS), p.stale_after_s, kMaxAgeS);
   p.rate = rate;
   p.sources = read_source_limits(n.child("sources"), interval_s);
   n.finish();

@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
+#include <string>
 
 #include "adapters/config/config_error.hpp"
 #include "service/service_config.hpp"
@@ -41,56 +43,45 @@ std::string base() {
          "\ndds: {qos_file: " + source("config/service/qos.xml") + "}\n";
 }
 
-TEST(ServiceConfig, AMisspeltKeyNamesFileAndKey) {
-  const std::string path = write_temp("svc_typo.yaml", base() + "clock: {rate: 2, budget_fracton: 0.5}\n");
+/// Loading `path` fails with a ConfigError whose message holds each of `parts` (the file,
+/// the key path, the allowed range: what a user needs to mend it).
+void expect_config_error(const std::string& path, std::initializer_list<std::string> parts) {
   try {
     load_service_config(path);
-    FAIL() << "no error";
+    ADD_FAILURE() << path << ": loaded without error";
   } catch (const config::ConfigError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find(path), std::string::npos) << what;
-    EXPECT_NE(what.find("budget_fracton"), std::string::npos) << what;
+    for (const std::string& p : parts) EXPECT_NE(what.find(p), std::string::npos) << "no '" << p << "' in: " << what;
   }
+}
+
+TEST(ServiceConfig, AMisspeltKeyNamesFileAndKey) {
+  const std::string path = write_temp("svc_typo.yaml", base() + "clock: {rate: 2, budget_fracton: 0.5}\n");
+  expect_config_error(path, {path, "budget_fracton"});
 }
 
 TEST(ServiceConfig, OutOfRangeAndInconsistentValuesAreRejected) {
   const std::string rate = write_temp("svc_rate.yaml", base() + "clock: {rate: 0}\n");
-  EXPECT_THROW(load_service_config(rate), config::ConfigError);
+  expect_config_error(rate, {rate, "clock.rate"});
   const std::string order = write_temp("svc_order.yaml", base() + "clock: {budget_fraction: 0.8, publish_fraction: 0.7}\n");
-  try {
-    load_service_config(order);
-    FAIL() << "no error";
-  } catch (const config::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("clock.publish_fraction"), std::string::npos) << e.what();
-  }
+  expect_config_error(order, {"clock.publish_fraction"});
 }
 
 // Coasting shorter than the staleness limit would drop a track before it could coast.
 TEST(ServiceConfig, CoastingBelowTheStalenessLimitNamesKeyAndRange) {
   const std::string path = write_temp("svc_coast.yaml", base() + "picture: {stale_after_s: 30, coast_s: 25}\n");
-  try {
-    load_service_config(path);
-    FAIL() << "no error";
-  } catch (const config::ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("picture.coast_s"), std::string::npos) << what;
-    EXPECT_NE(what.find("30"), std::string::npos) << what;  // its lower bound, stale_after_s
-  }
+  expect_config_error(path, {"picture.coast_s", "30"});  // 30: its lower bound, stale_after_s
   const std::string recorded = write_temp("svc_coast_default.yaml", base() + "picture: {stale_after_s: 150}\n");
   EXPECT_DOUBLE_EQ(load_service_config(recorded).picture.coast_s, 170.0);  // two intervals more
+  // Near the longest staleness limit the default stays inside coast_s's own range (it was
+  // 3610 s, refused as out of range though the file never set it).
+  const std::string longest = write_temp("svc_coast_longest.yaml", base() + "picture: {stale_after_s: 3590}\n");
+  EXPECT_DOUBLE_EQ(load_service_config(longest).picture.coast_s, 3600.0);
 }
 
 TEST(ServiceConfig, SourceLimitsOutOfRangeNameFileKeyAndRange) {
   const std::string path = write_temp("svc_sources.yaml", base() + "picture: {sources: {max_aircraft: 0}}\n");
-  try {
-    load_service_config(path);
-    FAIL() << "no error";
-  } catch (const config::ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(path), std::string::npos) << what;
-    EXPECT_NE(what.find("picture.sources.max_aircraft"), std::string::npos) << what;
-    EXPECT_NE(what.find("5000"), std::string::npos) << what;  // the allowed range
-  }
+  expect_config_error(path, {path, "picture.sources.max_aircraft", "5000"});  // 5000: the allowed range
   // Without the keys: the defaults, with probation and the clock's tolerances from the interval.
   const ServiceConfig c = load_service_config(write_temp("svc_defaults.yaml", base()));
   EXPECT_DOUBLE_EQ(c.picture.sources.probation_s, 30.0);
