@@ -66,6 +66,7 @@ struct DepartureWeights {
   real fuel = 0.1f;
   real altitude = 0.25f;
   real speed = 0.25f;
+  real progress = 0.0f;    ///< towards the exit point (costs/departure_progress.hpp); 0: the report's cost
   real smoothness = 0.0f;  ///< control changes between steps (costs/smoothness.hpp); 0: the report's cost
 };
 

@@ -16,7 +16,7 @@ struct CostBreakdown {
   real speed = 0;
   real heading = 0;
   real descent = 0;
-  real progress = 0;    ///< arrivals: cost-to-go (costs/approach_profile.hpp)
+  real progress = 0;    ///< cost-to-go: arrivals costs/approach_profile.hpp, departures costs/departure_progress.hpp
   real smoothness = 0;  ///< control changes (costs/smoothness.hpp)
   real total = 0;
 };
@@ -27,24 +27,27 @@ struct TermSums {
   real b = 0;  ///< departure altitude | arrival descent angle
   real c = 0;  ///< departure speed | arrival approach speed
   real smooth = 0;  ///< smoothness, both roles
-  /// Arrivals: distance to go after the last predicted step (the progress term's end);
-  /// negative once the plan has entered the landing envelope.
+  /// Distance to go after the last predicted step (the progress term's end): arrivals
+  /// along the flow field, negative once the plan has entered the landing envelope;
+  /// departures to the exit point, negative once the plan has left the TMA.
   real last_distance_m = 0;
   real burn_kg = 0;
 };
 
-/// J^D_T = sum alpha_j J^D_j, with the per-step terms averaged over the H predicted steps.
+/// J^D_T = sum alpha_j J^D_j, with the per-step terms averaged over the H predicted steps
+/// (plus the optional progress and smoothness terms).
 TMA_HD inline CostBreakdown departure_objective(const DepartureWeights& w, const TermSums& s,
-                                                int horizon, real fuel_term) {
+                                                int horizon, real fuel_term, real progress_term) {
   const real inv_h = 1.0f / static_cast<real>(horizon);
   CostBreakdown c;
   c.bearing = s.a * inv_h;
   c.altitude = s.b * inv_h;
   c.speed = s.c * inv_h;
   c.fuel = fuel_term;
+  c.progress = progress_term;
   c.smoothness = s.smooth * inv_h;
   c.total = w.bearing * c.bearing + w.fuel * c.fuel + w.altitude * c.altitude + w.speed * c.speed +
-            w.smoothness * c.smoothness;
+            w.progress * c.progress + w.smoothness * c.smoothness;
   return c;
 }
 

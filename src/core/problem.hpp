@@ -25,9 +25,10 @@ struct AircraftTask {
   /// which the smoothness term scores the plan's first step; has_previous = 0: none known.
   Control previous_control;
   int has_previous = 0;
-  /// Arrivals with the reference profile (costs/approach_profile.hpp): the profile, and
-  /// the distance to go at the start of the horizon (the progress term's start).
+  /// Arrivals with the reference profile (costs/approach_profile.hpp): the profile.
   ApproachProfile profile;
+  /// The distance to go at the start of the horizon (the progress term's start): arrivals
+  /// along the flow field, departures to their exit point (costs/departure_progress.hpp).
   real start_distance_m = 0;
   /// 1: this update the phase's climb limit is lifted (an arrival far below its profile,
   /// after a missed approach, may climb back: flight_envelope.hpp task_envelope).

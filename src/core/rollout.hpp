@@ -12,6 +12,7 @@
 #include "costs/arrival_heading.hpp"
 #include "costs/departure_altitude.hpp"
 #include "costs/departure_bearing.hpp"
+#include "costs/departure_progress.hpp"
 #include "costs/descent_angle.hpp"
 #include "costs/fuel.hpp"
 #include "costs/smoothness.hpp"
@@ -150,6 +151,10 @@ TMA_HD inline bool accumulate_step_terms(const ProblemView& pv, const AircraftTa
   sums.b += departure_altitude_score(s.z_m, t.initial.z_m, t.target_alt_m, j, t.climb_reach_m,
                                      t.descent_reach_m);
   sums.c += speed_score(s.tas_mps, t.target_tas_mps, m.scales.speed_mps);
+  // Once it has left, it stays left for the progress term (exit_distance_m < 0).
+  if (m.departure_weights.progress > 0.0f && !(sums.last_distance_m < 0.0f)) {
+    sums.last_distance_m = exit_distance_m(s.x_m, s.y_m, t.desired_bearing_rad, m.tma_radius_m);
+  }
   return false;
 }
 
@@ -202,12 +207,16 @@ TMA_HD inline void rollout_aircraft_step(const ProblemView& pv, int i, int k, co
 TMA_HD inline CostBreakdown rollout_aircraft_costs(const ProblemView& pv, int i, const TermSums& sums) {
   const AircraftTask& t = pv.tasks[i];
   const real fuel_term = fuel_score(sums.burn_kg, t.fuel_max_kg);
+  const real horizon_s = static_cast<real>(pv.model.horizon) * pv.model.dt_s;
   if (t.role != Role::Arrival) {
-    return departure_objective(pv.model.departure_weights, sums, pv.model.horizon, fuel_term);
+    const real progress = pv.model.departure_weights.progress > 0.0f
+                              ? exit_progress_score(t.start_distance_m, sums.last_distance_m, t.target_tas_mps,
+                                                    horizon_s)
+                              : 0.0f;
+    return departure_objective(pv.model.departure_weights, sums, pv.model.horizon, fuel_term, progress);
   }
   const real progress = pv.model.arrival_weights.progress > 0.0f
-                            ? progress_score(t.profile, t.start_distance_m, sums.last_distance_m,
-                                             static_cast<real>(pv.model.horizon) * pv.model.dt_s)
+                            ? progress_score(t.profile, t.start_distance_m, sums.last_distance_m, horizon_s)
                             : 0.0f;
   return arrival_objective(pv.model.arrival_weights, sums, pv.model.horizon, fuel_term, progress);
 }

@@ -4,6 +4,7 @@
 
 #include "control_trig.hpp"
 #include "costs/approach_profile.hpp"
+#include "costs/departure_progress.hpp"
 #include "dynamics.hpp"
 #include "flow_field.hpp"
 #include "fuel_flow.hpp"
@@ -72,6 +73,9 @@ void prepare_tasks(SmcProblem& problem) {
     const real v_max = m.envelope.tas_max_mps;
     t.climb_reach_m = m.dt_s * v_max * std::sin(m.envelope.climb_max_rad);
     t.descent_reach_m = m.dt_s * v_max * std::sin(-m.envelope.climb_min_rad);
+    if (t.role == Role::Departure) {
+      t.start_distance_m = exit_distance_m(t.initial.x_m, t.initial.y_m, t.desired_bearing_rad, m.tma_radius_m);
+    }
     if (t.role == Role::Arrival && m.profile.enabled) {
       t.profile = approach_profile_for(p, m, t.initial);
       t.start_distance_m = flow_sample_at(problem.arrival_runway, m.flow, t.initial.x_m, t.initial.y_m).distance_m;

@@ -8,6 +8,7 @@
 #include "core/costs/arrival_heading.hpp"
 #include "core/costs/departure_altitude.hpp"
 #include "core/costs/departure_bearing.hpp"
+#include "core/costs/departure_progress.hpp"
 #include "core/costs/descent_angle.hpp"
 #include "core/costs/fuel.hpp"
 #include "core/costs/speed.hpp"
@@ -90,22 +91,22 @@ TEST(DescentAngle, OneOnNominalPathZeroAtScale) {
 TEST(Objective, WeightsOfTheReportGiveOneWhenEveryTermIsOne) {
   const int h = 6;
   TermSums all_one{6.0f, 6.0f, 6.0f, 6.0f};
-  EXPECT_NEAR(departure_objective(DepartureWeights{}, all_one, h, 1.0f).total, 1.0f, kTol);
+  EXPECT_NEAR(departure_objective(DepartureWeights{}, all_one, h, 1.0f, 0.0f).total, 1.0f, kTol);
   EXPECT_NEAR(arrival_objective(ArrivalWeights{}, all_one, h, 1.0f, 1.0f).total, 1.0f, kTol);
   // With the progress and smoothness terms weighted (the flyable profiles), still 1.
   const ArrivalWeights flyable{0.25f, 0.25f, 0.10f, 0.15f, 0.15f, 0.10f};
   const CostBreakdown c = arrival_objective(flyable, all_one, h, 1.0f, 1.0f);
   EXPECT_NEAR(c.total, 1.0f, kTol);
   EXPECT_NEAR(arrival_objective(flyable, all_one, h, 1.0f, 0.0f).total, 0.85f, kTol);  // no progress
-  DepartureWeights smooth_departure{0.35f, 0.10f, 0.25f, 0.20f, 0.10f};
+  DepartureWeights smooth_departure{0.35f, 0.10f, 0.25f, 0.20f, 0.0f, 0.10f};
   TermSums jagged = all_one;
   jagged.smooth = 0.0f;
-  EXPECT_NEAR(departure_objective(smooth_departure, jagged, h, 1.0f).total, 0.9f, kTol);
+  EXPECT_NEAR(departure_objective(smooth_departure, jagged, h, 1.0f, 0.0f).total, 0.9f, kTol);
   TermSums zero{};
-  EXPECT_NEAR(departure_objective(DepartureWeights{}, zero, h, 0.0f).total, 0.0f, kTol);
+  EXPECT_NEAR(departure_objective(DepartureWeights{}, zero, h, 0.0f, 0.0f).total, 0.0f, kTol);
   // Report table "coeff": bearing 0.4 alone.
   TermSums bearing_only{6.0f, 0.0f, 0.0f, 0.0f};
-  EXPECT_NEAR(departure_objective(DepartureWeights{}, bearing_only, h, 0.0f).total, 0.4f, kTol);
+  EXPECT_NEAR(departure_objective(DepartureWeights{}, bearing_only, h, 0.0f, 0.0f).total, 0.4f, kTol);
 }
 
 // Random states: the unclamped terms stay within [0, 1] by their own formula and reach
@@ -138,6 +139,41 @@ TEST(CostTerms, StayInUnitIntervalOnRandomStates) {
   EXPECT_GT(hi_h, 0.99f);
   EXPECT_LT(lo_a, 0.01f);
   EXPECT_GT(hi_a, 0.99f);
+}
+
+
+// Departures' progress term (costs/departure_progress.hpp): the way out scores better than
+// the way round, and a plan that left scores 1.
+TEST(DepartureProgress, PaysForDistanceGainedTowardsTheExitPoint) {
+  const real bearing = kPi;  // west
+  const real radius = 30000;
+  EXPECT_NEAR(exit_distance_m(-10000, 0, bearing, radius), 20000.0f, 1e-2f);
+  EXPECT_NEAR(exit_distance_m(0, 0, bearing, radius), radius, 1e-2f);
+  EXPECT_LT(exit_distance_m(-30001, 0, bearing, radius), 0.0f);       // left the TMA
+  EXPECT_LT(exit_distance_m(0, 31000, bearing, radius), 0.0f);        // left elsewhere: still left
+  const real horizon_s = 60, tas = 125;
+  const real start = exit_distance_m(-10000, 0, bearing, radius);
+  // Straight at the exit at the reference speed: 1; half of it: 0.5; away from it: 0.
+  EXPECT_NEAR(exit_progress_score(start, start - tas * horizon_s, tas, horizon_s), 1.0f, 1e-4f);
+  EXPECT_NEAR(exit_progress_score(start, start - 0.5f * tas * horizon_s, tas, horizon_s), 0.5f, 1e-4f);
+  EXPECT_EQ(exit_progress_score(start, start + 1000, tas, horizon_s), 0.0f);
+  EXPECT_EQ(exit_progress_score(start, start - 3 * tas * horizon_s, tas, horizon_s), 1.0f);  // tailwind
+  EXPECT_EQ(exit_progress_score(start, -1.0f, tas, horizon_s), 1.0f);
+  // An aircraft 10 km out on its bearing, flying a quarter circle on (tangentially) gains
+  // less than one turning back to the exit: the circling case.
+  const real tangential_end = exit_distance_m(-10000, 7500, bearing, radius);
+  const real outward_end = exit_distance_m(-17500, 0, bearing, radius);
+  EXPECT_LT(exit_progress_score(start, tangential_end, tas, horizon_s),
+            exit_progress_score(start, outward_end, tas, horizon_s) - 0.5f);
+}
+
+TEST(Objective, TheDepartureProgressTermIsWeightedIn) {
+  const int h = 6;
+  TermSums all_one{6.0f, 6.0f, 6.0f, 6.0f};
+  const DepartureWeights w{0.30f, 0.10f, 0.25f, 0.20f, 0.15f, 0.0f};
+  EXPECT_NEAR(departure_objective(w, all_one, h, 1.0f, 1.0f).total, 1.0f, kTol);
+  EXPECT_NEAR(departure_objective(w, all_one, h, 1.0f, 0.0f).total, 0.85f, kTol);
+  EXPECT_NEAR(departure_objective(w, all_one, h, 1.0f, 0.0f).progress, 0.0f, kTol);
 }
 
 }  // namespace

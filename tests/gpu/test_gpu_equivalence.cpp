@@ -77,7 +77,7 @@ TEST(GpuModel, EveryModelFunctionMatchesTheCpu) {
 }
 
 /// The flyable formulation of config/solver/{cpu,test}.yaml (issue 15): intercept guidance,
-/// reference profile, progress and smoothness terms, climb limits by phase, control change
+/// reference profile, progress terms (both roles) and smoothness terms, climb limits by phase, control change
 /// limits, and a control flown now for every aircraft.
 ModelSettings flyable_model() {
   ModelSettings m;
@@ -91,7 +91,7 @@ ModelSettings flyable_model() {
   m.envelope.bank_change_max_rad = 10.0f * kDegToRad;
   m.envelope.throttle_change_max = 0.3f;
   m.arrival_weights = ArrivalWeights{0.25f, 0.25f, 0.10f, 0.15f, 0.15f, 0.10f};
-  m.departure_weights = DepartureWeights{0.35f, 0.10f, 0.25f, 0.20f, 0.10f};
+  m.departure_weights = DepartureWeights{0.30f, 0.10f, 0.25f, 0.15f, 0.10f, 0.10f};
   m.scales.speed_mps = 25;
   return m;
 }

@@ -75,9 +75,10 @@ void read_weights(ConfigNode n, DepartureWeights& d, ArrivalWeights& a) {
   read_real(dn, "fuel", d.fuel, 0, 1);
   read_real(dn, "altitude", d.altitude, 0, 1);
   read_real(dn, "speed", d.speed, 0, 1);
+  read_real(dn, "progress", d.progress, 0, 1);
   read_real(dn, "smoothness", d.smoothness, 0, 1);
   dn.finish();
-  check_sum_one(n, "departure", d.bearing + d.fuel + d.altitude + d.speed + d.smoothness);
+  check_sum_one(n, "departure", d.bearing + d.fuel + d.altitude + d.speed + d.progress + d.smoothness);
   ConfigNode an = n.child("arrival");
   read_real(an, "heading", a.heading, 0, 1);
   read_real(an, "descent", a.descent, 0, 1);
