@@ -89,7 +89,7 @@ BackendStatus CpuBackend::evaluate(int iteration, int samples) {
                       static_cast<std::uint32_t>(s));
         rollout_sample(view_, c, &rng, out, RolloutRecord{}, trig.data(), tracks.data());
         for (int i = 0; i < n_; ++i) {
-          held[i] += out[i].feasible_steps;
+          held[i] += sample_survival(out[i]);
           if (lw[i] != kNegInf) lw[i] += sample_log_weight(out[i]);
         }
       }
@@ -136,7 +136,7 @@ BackendStatus CpuBackend::resample_and_perturb(int iteration) {
     for (int l = 0; l < particles; ++l) {
       const std::size_t at = static_cast<std::size_t>(l * n_ + i);
       const double key = resampling_log_weight(log_w_[at], survival_[at], last_samples_, any_feasible,
-                                               settings_.infeasible_survival_gain);
+                                               settings_.infeasible_survival_gain, h_);
       cdf[static_cast<std::size_t>(l)] = key;  // the keys for now, the CDF below
       max_key = std::max(max_key, key);
     }

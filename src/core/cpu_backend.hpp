@@ -24,8 +24,9 @@ class CpuBackend final : public RolloutBackend {
 
   /// Per-(particle, aircraft) log-weights of the last evaluation, particle-major (for tests).
   const std::vector<double>& log_weights() const { return log_w_; }
-  /// Per-(particle, aircraft) predicted steps held, summed over the samples (for tests).
-  const std::vector<double>& survival_steps() const { return survival_; }
+  /// Per-(particle, aircraft) survival of the last evaluation (smc_kernels.hpp survival_of:
+  /// steps held and samples that left the altitude limits), particle-major (for tests).
+  const std::vector<double>& survival() const { return survival_; }
   const std::vector<Control>& controls() const { return controls_; }
   /// Replaces every particle's controls (equivalence tests feed both backends the same).
   BackendStatus set_controls(const std::vector<Control>& controls) {
@@ -49,7 +50,7 @@ class CpuBackend final : public RolloutBackend {
   std::vector<Control> controls_;  ///< [L][N][H]
   std::vector<Control> scratch_;   ///< resampling target
   std::vector<double> log_w_;      ///< [L][N]
-  std::vector<double> survival_;   ///< [L][N], feasible steps summed over samples
+  std::vector<double> survival_;   ///< [L][N], smc_kernels.hpp survival_of over the samples
   std::vector<int> ancestors_;     ///< [L][N], resampling scratch sized in load()
   std::vector<double> cdf_;        ///< [L], one aircraft's CDF at a time
 };

@@ -25,6 +25,7 @@
 #include "philox.hpp"
 #include "problem.hpp"
 #include "separation.hpp"
+#include "smc_kernels.hpp"
 #include "wind_disturbance.hpp"
 
 namespace tma {
@@ -35,6 +36,9 @@ struct RolloutAircraft {
   unsigned violations; ///< UnaryViolation bits; kViolSeparation for a lost separation
   int landed_step;     ///< 1..H when it entered the landing envelope, else 0
   int feasible_steps;  ///< predicted steps flown before the first failed constraint (H: none)
+  int envelope_steps;  ///< predicted steps flown before the first unary failure (H: none)
+  int loss_steps;      ///< of those, the steps that lost separation to some aircraft
+  int last_loss_step;  ///< the last step counted in loss_steps (-1: none)
 };
 
 /// Separation loss bit, beside the unary bits of flight_envelope.hpp.
@@ -45,7 +49,17 @@ constexpr unsigned kViolSeparation = 1u << 4;
 TMA_HD inline void note_violations(RolloutAircraft& out, unsigned bits, int k) {
   if (bits == 0) return;
   if (out.violations == 0) out.feasible_steps = k;
+  if ((bits & kViolUnary) != 0 && (out.violations & kViolUnary) == 0) out.envelope_steps = k;
   out.violations |= bits;
+}
+
+/// Records a separation loss at predicted step k (0-based), once a step however many
+/// aircraft it is lost to.
+TMA_HD inline void note_separation_loss(RolloutAircraft& out, int k) {
+  note_violations(out, kViolSeparation, k);
+  if (out.last_loss_step == k) return;
+  out.last_loss_step = k;
+  ++out.loss_steps;
 }
 
 /// Whether the aircraft has left its envelope in this rollout: its trajectory is then
@@ -53,8 +67,21 @@ TMA_HD inline void note_violations(RolloutAircraft& out, unsigned bits, int k) {
 /// or checked against others; its weight is zero anyway.
 TMA_HD inline bool has_left_envelope(const RolloutAircraft& out) { return (out.violations & kViolUnary) != 0; }
 
+/// One sample's share of the survival that ranks plans when none is feasible
+/// (smc_kernels.hpp survival_of): the predicted steps flown inside the envelope and
+/// separated, and whether the plan left the envelope. Counting only the steps before the
+/// first failure, every plan of an aircraft that could not avoid a loss at its first step
+/// held 0, and the ranking had nothing to choose by; now the plans that end the conflict
+/// sooner hold more.
+TMA_HD inline int steps_held(const RolloutAircraft& out) { return out.envelope_steps - out.loss_steps; }
+TMA_HD inline double sample_survival(const RolloutAircraft& out) {
+  return survival_of(steps_held(out), has_left_envelope(out) ? 1 : 0);
+}
+
 /// The outcome before the first step: nothing failed, every step held.
-TMA_HD inline RolloutAircraft fresh_rollout_aircraft(int horizon) { return RolloutAircraft{0.0f, 0u, 0, horizon}; }
+TMA_HD inline RolloutAircraft fresh_rollout_aircraft(int horizon) {
+  return RolloutAircraft{0.0f, 0u, 0, horizon, horizon, 0, -1};
+}
 
 /// Floor of J_T before the log: a feasible plan never scores exactly zero weight.
 constexpr double kMinRolloutScore = 1e-30;
@@ -291,8 +318,8 @@ TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls
       for (int j = i + 1; j < n; ++j) {
         if (!checks_separation(landed_before[j], out[j])) continue;
         if (!separated(planning, s[i], s[j])) {
-          note_violations(out[i], kViolSeparation, k);
-          note_violations(out[j], kViolSeparation, k);
+          note_separation_loss(out[i], k);
+          note_separation_loss(out[j], k);
         }
       }
     }

@@ -93,32 +93,71 @@ TMA_HD inline int systematic_ancestor(const double* cdf, int count, double u0, i
   return lo;
 }
 
+/// The survival of one (particle, aircraft) over an iteration's samples, in one double: the
+/// predicted steps its plan held (rollout.hpp sample_survival), summed over the samples,
+/// less kEnvelopeFailure for each sample in which the plan left the aircraft's envelope (a
+/// unary constraint failed: the floor, a speed limit, the fuel). Both parts are exact and
+/// can be told apart: the steps sum to less than 2^32 (at most 65,535 samples of at most 32
+/// steps) and 2^32 times the failures (at most 2^16) stays under 2^53.
+/// Why they are told apart: a rollout stops stepping an aircraft that left its envelope, so
+/// from there on it is no longer checked against the others. Ranked by the fewest failed
+/// aircraft first, a plan that dived an arrival out of its envelope (past 250 kt) ranked
+/// above one where it and the aircraft it met both lost separation, since the other's plan
+/// then held; so an arrival that entered close behind a looping one (mixed scenario, test
+/// profile with the departure progress term, seed 7) dived, accelerated to 184 m/s and flew
+/// into the ground.
+constexpr double kEnvelopeFailure = 4294967296.0;  // 2^32
+
+/// The survival of `steps_held` steps summed over samples of which `envelope_failures` left
+/// the envelope.
+TMA_HD inline double survival_of(int steps_held, int envelope_failures) {
+  return static_cast<double>(steps_held) - static_cast<double>(envelope_failures) * kEnvelopeFailure;
+}
+
+/// The samples whose plan left the envelope.
+TMA_HD inline double survival_envelope_failures(double survival) { return std::ceil(-survival / kEnvelopeFailure); }
+
+/// The steps held, summed over the samples.
+TMA_HD inline double survival_steps_held(double survival) {
+  return survival + survival_envelope_failures(survival) * kEnvelopeFailure;
+}
+
 /// Resampling log-weight of one (particle, aircraft). While some particle keeps the aircraft
 /// feasible it is the Algorithm 1 log-weight (-inf for a failure). When none does, zero
 /// weights everywhere would leave resampling nothing to select by and the population would
 /// drift at random (measured: an arrival given uniform controls stalled into the ground), so
-/// the particles are weighted by how long their plan held, exp(gain * mean feasible steps),
-/// which pulls the population back towards feasibility.
-TMA_HD inline double resampling_log_weight(double log_w, double survival_steps, int samples, bool any_feasible,
-                                           double gain_per_step) {
-  return any_feasible ? log_w : gain_per_step * survival_steps / static_cast<double>(samples);
+/// the particles are weighted by how long their plan held, exp(gain * mean steps held),
+/// which pulls the population back towards feasibility; a sample that left the envelope
+/// costs H + 1 steps more, more than any plan can hold.
+TMA_HD inline double resampling_log_weight(double log_w, double survival, int samples, bool any_feasible,
+                                           double gain_per_step, int horizon) {
+  if (any_feasible) return log_w;
+  const double steps = survival_steps_held(survival) -
+                       static_cast<double>(horizon + 1) * survival_envelope_failures(survival);
+  return gain_per_step * steps / static_cast<double>(samples);
 }
 
 /// What ranks the particles in the final selection (report "Final Sample Selection",
-/// extended to infeasible updates): fewest failed aircraft, then the longest survival of
-/// the failed ones' plans, then the largest product of the feasible ones' weights.
+/// extended to infeasible updates): fewest aircraft whose plan left their envelope in any
+/// sample, then fewest failed aircraft, then the longest survival of the failed ones'
+/// plans, then the largest product of the feasible ones' weights.
 struct ParticleRank {
+  int left_envelope;      ///< aircraft whose plan left the envelope in some sample
   int failed;
-  double survival_steps;  ///< summed over samples and failed aircraft
+  double survival_steps;  ///< steps held, summed over samples and failed aircraft
   double log_weight;      ///< summed over feasible aircraft
 };
 
-TMA_HD inline ParticleRank particle_rank(const double* log_w, const double* survival_steps, int n) {
-  ParticleRank r{0, 0.0, 0.0};
+/// The rank below every particle's (the start of a search for the best).
+TMA_HD inline ParticleRank worst_rank() { return ParticleRank{kMaxAircraft + 1, kMaxAircraft + 1, 0.0, 0.0}; }
+
+TMA_HD inline ParticleRank particle_rank(const double* log_w, const double* survival, int n) {
+  ParticleRank r{0, 0, 0.0, 0.0};
   for (int i = 0; i < n; ++i) {
     if (!(log_w[i] > -HUGE_VAL)) {  // -inf: a constraint failed (NaN counts as failed too)
       ++r.failed;
-      r.survival_steps += survival_steps[i];
+      r.left_envelope += survival_envelope_failures(survival[i]) > 0.0 ? 1 : 0;
+      r.survival_steps += survival_steps_held(survival[i]);
     } else {
       r.log_weight += log_w[i];
     }
@@ -128,6 +167,7 @@ TMA_HD inline ParticleRank particle_rank(const double* log_w, const double* surv
 
 /// Strictly better; equal ranks keep the lower particle index (both backends).
 TMA_HD inline bool ranks_above(const ParticleRank& a, const ParticleRank& b) {
+  if (a.left_envelope != b.left_envelope) return a.left_envelope < b.left_envelope;
   if (a.failed != b.failed) return a.failed < b.failed;
   if (a.survival_steps != b.survival_steps) return a.survival_steps > b.survival_steps;
   return a.log_weight > b.log_weight;

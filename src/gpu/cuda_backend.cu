@@ -104,7 +104,7 @@ __global__ void best_particle_kernel(const double* log_w, const double* survival
                                      int* best_index) {
   __shared__ ParticleRank ranks[kScanThreads];
   __shared__ int idx[kScanThreads];
-  ParticleRank r_best{kMaxAircraft + 1, 0.0, 0.0};
+  ParticleRank r_best = worst_rank();
   int i_best = particles;
   for (int l = threadIdx.x; l < particles; l += blockDim.x) {
     const std::size_t at = static_cast<std::size_t>(l) * n;
@@ -136,7 +136,7 @@ __global__ void best_particle_kernel(const double* log_w, const double* survival
 /// resampling CDF). Each thread scans a contiguous chunk; chunk totals are scanned in shared
 /// memory. The weights are resampling_log_weight's: survival where no particle is feasible.
 __global__ void cdf_kernel(const double* log_w, const double* survival, int particles, int n, int samples,
-                           double gain_per_step, double* cdf) {
+                           double gain_per_step, int horizon, double* cdf) {
   __shared__ double partial[kScanThreads];
   __shared__ double shared_max;
   const int i = blockIdx.x;
@@ -159,7 +159,7 @@ __global__ void cdf_kernel(const double* log_w, const double* survival, int part
   m = -INFINITY;
   for (int l = begin; l < end; ++l) {
     const std::size_t at = static_cast<std::size_t>(l) * n + i;
-    c[l] = resampling_log_weight(log_w[at], survival[at], samples, any_feasible, gain_per_step);
+    c[l] = resampling_log_weight(log_w[at], survival[at], samples, any_feasible, gain_per_step, horizon);
     m = fmax(m, c[l]);
   }
   __syncthreads();  // every thread has read shared_max
@@ -428,7 +428,7 @@ BackendStatus CudaBackend::resample_and_perturb(int iteration) {
   Impl& m = *impl_;
   if (!m.status.ok) return m.status;
   cdf_kernel<<<m.n, kScanThreads>>>(m.log_w.get(), m.survival.get(), m.settings.particles, m.n, m.last_samples,
-                                    m.settings.infeasible_survival_gain, m.cdf.get());
+                                    m.settings.infeasible_survival_gain, m.h, m.cdf.get());
   TMA_TRY(check(cudaGetLastError(), "cdf_kernel launch"));
   const int tpb = m.threads_per_particle_kernel;
   resample_perturb_kernel<<<blocks_for(m.settings.particles * m.n, tpb), tpb>>>(

@@ -169,9 +169,11 @@ __global__ void __maxnreg__(TMA_ROLLOUT_REGISTERS)
     const AirTrackStep* track = tracks + static_cast<std::size_t>(particle_valid ? particle : 0) * n * h;
     double lw[A];
     int held[A];
+    int left_envelope[A];  // samples whose plan left the envelope (rollout.hpp sample_survival)
     for (int a = 0; a < A; ++a) {
       lw[a] = 0.0;
       held[a] = 0;
+      left_envelope[a] = 0;
     }
     const int rounds = (samples + kWarpLanes - 1) / kWarpLanes;
     for (int round = 0; round < rounds; ++round) {
@@ -262,7 +264,7 @@ __global__ void __maxnreg__(TMA_ROLLOUT_REGISTERS)
           if (i >= n) continue;
           unsigned& flag = lost_flags[i * kWarpLanes + lane];
           if (flag == 0u) continue;
-          if (mine[a]) note_violations(out[a], kViolSeparation, step);
+          if (mine[a]) note_separation_loss(out[a], step);
           flag = 0u;  // before the barrier that precedes the next check
         }
       };
@@ -310,7 +312,8 @@ __global__ void __maxnreg__(TMA_ROLLOUT_REGISTERS)
       for (int a = 0; a < A; ++a) {
         if (!mine[a]) continue;
         out[a].total = rollout_aircraft_costs(pv, slot + a * warps, sums[a]).total;
-        held[a] += out[a].feasible_steps;
+        held[a] += steps_held(out[a]);  // the parts of rollout.hpp sample_survival, summed apart
+        left_envelope[a] += has_left_envelope(out[a]) ? 1 : 0;
         lw[a] += sample_log_weight(out[a]);
       }
     }
@@ -318,14 +321,16 @@ __global__ void __maxnreg__(TMA_ROLLOUT_REGISTERS)
     for (int a = 0; a < A; ++a) {
       double v = lw[a];
       int steps = held[a];
+      int left = left_envelope[a];
       for (int offset = kWarpLanes / 2; offset > 0; offset /= 2) {
         v += __shfl_down_sync(kFullWarp, v, offset);
         steps += __shfl_down_sync(kFullWarp, steps, offset);
+        left += __shfl_down_sync(kFullWarp, left, offset);
       }
       const int i = slot + a * warps;
       if (lane == 0 && particle_valid && i < n) {
         log_w[static_cast<std::size_t>(particle) * n + i] = v;
-        survival[static_cast<std::size_t>(particle) * n + i] = steps;
+        survival[static_cast<std::size_t>(particle) * n + i] = survival_of(steps, left);
       }
     }
   }

@@ -1,6 +1,7 @@
 // What the optimiser does when a constraint cannot hold: the aircraft that left its envelope
-// stops being integrated in that rollout, and when no plan is feasible the chosen one is
-// the plan that holds longest (smc_kernels.hpp resampling_log_weight, particle_rank).
+// stops being integrated in that rollout, and when no plan is feasible the chosen one keeps
+// every aircraft it can inside its envelope, then holds longest (smc_kernels.hpp
+// resampling_log_weight, particle_rank).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -65,6 +66,71 @@ TEST(Rollout, ASeparationLossIsCountedFromTheStepItHappens) {
     EXPECT_EQ(o.violations, kViolSeparation);
     EXPECT_EQ(o.feasible_steps, 0);
   }
+}
+
+TEST(Rollout, StepsHeldCountTheSeparatedStepsAfterALoss) {
+  // Two departures 2 km apart at one height, flying apart at 150 m/s each: separation is
+  // lost after the first step (5 km, under the 3.25 NM planning minimum) and held after
+  // that. The first failure is at step 0, but the plan held H - 1 steps; side by side on
+  // parallel tracks it holds none.
+  const int h = 6;
+  SmcProblem p = calm_departure_problem(h);
+  p.tasks[0].initial.chi_rad = -0.5f * kPi;  // south
+  AircraftTask second = p.tasks[0];
+  second.initial.y_m += 2000.0f;
+  second.initial.chi_rad = 0.5f * kPi;  // north
+  p.tasks.push_back(second);
+  prepare_tasks(p);
+  const std::vector<Control> level(2 * h, Control{0.5f, 0.0f, 0.0f});
+  std::vector<RolloutAircraft> out(2);
+  rollout_sample(p.view(), level.data(), nullptr, out.data());
+  for (const RolloutAircraft& o : out) {
+    EXPECT_EQ(o.violations, kViolSeparation);
+    EXPECT_EQ(o.feasible_steps, 0);
+    EXPECT_EQ(o.loss_steps, 1);
+    EXPECT_EQ(steps_held(o), h - 1);
+    EXPECT_EQ(sample_survival(o), static_cast<double>(h - 1));
+  }
+  p.tasks[1].initial.chi_rad = p.tasks[0].initial.chi_rad;  // parallel, 2 km apart
+  prepare_tasks(p);
+  rollout_sample(p.view(), level.data(), nullptr, out.data());
+  for (const RolloutAircraft& o : out) EXPECT_EQ(steps_held(o), 0);
+}
+
+TEST(Survival, StepsHeldAndEnvelopeFailuresAreToldApartExactly) {
+  // The extremes: 65,535 samples of 32 steps each, every one of them out of the envelope.
+  for (int steps : {0, 1, 17, 65535 * 32}) {
+    for (int failures : {0, 1, 3, 65535}) {
+      const double v = survival_of(steps, failures);
+      EXPECT_EQ(survival_steps_held(v), static_cast<double>(steps)) << steps << " " << failures;
+      EXPECT_EQ(survival_envelope_failures(v), static_cast<double>(failures)) << steps << " " << failures;
+    }
+  }
+  // Summed per sample as the CPU does, or as two counts as the GPU does: the same value.
+  EXPECT_EQ(survival_of(4, 0) + survival_of(0, 1) + survival_of(6, 0), survival_of(10, 1));
+}
+
+TEST(ParticleRank, AnAircraftOutOfItsEnvelopeRanksBelowTwoLossesOfSeparation) {
+  // Two aircraft in conflict, 8 samples of 6 steps. Particle A dives the first out of its
+  // envelope at step 3 in every sample, which leaves the second feasible (a rollout stops
+  // checking an aircraft out of its envelope); in particle B both lose separation for two
+  // steps and hold the other four. A ranked first (fewest failed aircraft) and flew the
+  // arrival of the mixed scenario's seed 7 into the ground; B must.
+  const double a[2] = {-INFINITY, -3.0}, b[2] = {-INFINITY, -INFINITY};
+  const double a_survival[2] = {8 * survival_of(3, 1), 8.0 * 6}, b_survival[2] = {8.0 * 4, 8.0 * 4};
+  const ParticleRank ra = particle_rank(a, a_survival, 2), rb = particle_rank(b, b_survival, 2);
+  EXPECT_EQ(ra.left_envelope, 1);
+  EXPECT_EQ(rb.left_envelope, 0);
+  EXPECT_TRUE(ranks_above(rb, ra));
+  EXPECT_FALSE(ranks_above(ra, rb));
+  EXPECT_TRUE(ranks_above(ra, worst_rank()));
+  // Resampling when no particle is feasible: a sample out of the envelope weighs less than
+  // any that held none of its steps inside it.
+  const int h = 6, samples = 8;
+  EXPECT_LT(resampling_log_weight(-INFINITY, 8 * survival_of(h, 1), samples, false, 2.0, h),
+            resampling_log_weight(-INFINITY, 0.0, samples, false, 2.0, h));
+  EXPECT_GT(resampling_log_weight(-INFINITY, 8.0 * 5, samples, false, 2.0, h),
+            resampling_log_weight(-INFINITY, 8.0 * 4, samples, false, 2.0, h));
 }
 
 TEST(SmcOptimiser, WithNoFeasiblePlanTheChosenOneHoldsLongest) {
