@@ -36,9 +36,15 @@ model:
              bank_change_max_deg: 10, throttle_change_max: 0.3}
   weights:
     arrival: {heading: 0.25, descent: 0.25, fuel: 0.10, approach_speed: 0.15, progress: 0.15, smoothness: 0.10}
-    # Departures keep the report's weights: with a smoothness weight taken from bearing and
-    # speed, the head-on pair turned away round the airport (the rate limits above smooth them).
-    departure: {bearing: 0.4, fuel: 0.1, altitude: 0.25, speed: 0.25}
+    # Departures: the report's weights with 0.15 of bearing and speed moved to the progress
+    # term (costs/departure_progress.hpp: distance gained towards the exit point). On this
+    # 60 s horizon, shorter than reversing a turn takes, the report's terms let departures
+    # that turned past their bearing circle on (config/service/test/short_mixed.yaml, L 128:
+    # 2 of 20 seeds still inside the TMA after 700 s); with it none did, and on test.yaml the
+    # largest turning over the reference path fell from 238 to 56 deg (report set), 199 to
+    # 46 (Gatwick). No smoothness weight: taken from bearing and speed, the head-on pair
+    # turned away round the airport (the rate limits above smooth them).
+    departure: {bearing: 0.3, fuel: 0.1, altitude: 0.25, speed: 0.2, progress: 0.15}
   # A speed error of 25 m/s scores 0 (SPEC E8's 50 let arrivals keep 250 kt too long and
   # meet the gate too fast).
   scales: {speed_mps: 25}
