@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <set>
 
 #include "backend_factory.hpp"
@@ -203,6 +204,36 @@ std::vector<ActiveAircraft> AdvisoryService::controller_input(const std::vector<
   return in;
 }
 
+namespace {
+
+/// Up to 8 ids of `ids`, space-separated, then " ..." if there are more.
+std::string id_list(const std::vector<std::string>& ids) {
+  std::string out;
+  for (std::size_t i = 0; i < ids.size() && i < 8; ++i) out += (i == 0 ? "" : " ") + log_text(ids[i]);
+  return ids.size() > 8 ? out + " ..." : out;
+}
+
+}  // namespace
+
+void AdvisoryService::log_coasting_changes(std::uint32_t k, std::vector<std::string> now) {
+  // Once when an aircraft starts coasting and once when it stops (heard again, or gone past
+  // the coasting limit), not every update it coasts.
+  std::sort(now.begin(), now.end());
+  std::vector<std::string> started, ended;
+  std::set_difference(now.begin(), now.end(), coasting_.begin(), coasting_.end(), std::back_inserter(started));
+  std::set_difference(coasting_.begin(), coasting_.end(), now.begin(), now.end(), std::back_inserter(ended));
+  if (!started.empty()) {
+    spdlog::info("update {}: {} aircraft not heard for over {} s, planned from their last state flown on "
+                 "(coasting, {} in all): {}", k, started.size(), config_.picture.stale_after_s, now.size(),
+                 id_list(started));
+  }
+  if (!ended.empty()) {
+    spdlog::info("update {}: {} aircraft no longer coasting (heard again, or dropped past {} s): {}", k,
+                 ended.size(), config_.picture.coast_s, id_list(ended));
+  }
+  coasting_ = std::move(now);
+}
+
 void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& heard, std::optional<SteadyTime> budget_end,
                              std::optional<SteadyTime> publish_by, bool new_run) {
   const SteadyTime started = steady_clock::now();
@@ -223,17 +254,12 @@ void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& heard, s
         return builder_->dead_reckoned(t, gap_s, k, plans_.flown_from(t.id, t.time_s, config_.solver.model.dt_s));
       });
   if (late > 0) spdlog::debug("update {}: {} aircraft dead-reckoned to the newest sample's time", k, late);
-  std::string coasting;
-  int coasting_count = 0;
+  std::vector<std::string> coasting;
   for (const Track& t : all_tracks) {
-    if (!t.coasting) continue;
-    if (++coasting_count <= 8) coasting += (coasting.empty() ? "" : " ") + log_text(t.id);
+    if (t.coasting) coasting.push_back(t.id);
   }
-  if (coasting_count > 0) {
-    spdlog::info("update {}: {} aircraft not heard for over {} s, planned from their last state flown on "
-                 "(coasting): {}{}", k, coasting_count, config_.picture.stale_after_s, coasting,
-                 coasting_count > 8 ? " ..." : "");
-  }
+  const int coasting_count = static_cast<int>(coasting.size());
+  log_coasting_changes(k, std::move(coasting));
   // The problem holds at most kMaxAircraft; the rest get hold advisories (priority.hpp).
   std::vector<AircraftState> states;
   states.reserve(all_tracks.size());

@@ -48,6 +48,9 @@ class AdvisoryService {
  private:
   void run_realtime();
   void run_lockstep();
+  /// Logs the aircraft that started or stopped coasting since the last update (`now`: the
+  /// ids coasting in update k).
+  void log_coasting_changes(std::uint32_t k, std::vector<std::string> now);
   /// One update: solve (or fall back), publish advisories and status.
   /// `new_run`: a lockstep source started a new run, so no plan of the last one is shifted
   /// or warm-started.
@@ -68,6 +71,7 @@ class AdvisoryService {
   std::unique_ptr<AdvisoryBuilder> builder_;
   PlanBook plans_;
   std::vector<std::string> advised_;  ///< ids advised last update (to dispose the ones that left)
+  std::vector<std::string> coasting_;  ///< ids coasting last update, sorted (log_coasting_changes)
   std::uint64_t updates_done_ = 0;
   std::uint64_t missed_ticks_ = 0;
   bool warned_busy_ = false;
