@@ -36,9 +36,9 @@ struct RolloutAircraft {
   unsigned violations; ///< UnaryViolation bits; kViolSeparation for a lost separation
   int landed_step;     ///< 1..H when it entered the landing envelope, else 0
   int feasible_steps;  ///< predicted steps flown before the first failed constraint (H: none)
-  int envelope_steps;  ///< predicted steps flown before the first unary failure (H: none)
-  int loss_steps;      ///< of those, the steps that lost separation to some aircraft
-  int last_loss_step;  ///< the last step counted in loss_steps (-1: none)
+  /// The closest it came to another aircraft over the horizon, as separation_level
+  /// (separation.hpp): kSeparationLevels when separation always held.
+  int closest_level;
 };
 
 /// Separation loss bit, beside the unary bits of flight_envelope.hpp.
@@ -49,17 +49,13 @@ constexpr unsigned kViolSeparation = 1u << 4;
 TMA_HD inline void note_violations(RolloutAircraft& out, unsigned bits, int k) {
   if (bits == 0) return;
   if (out.violations == 0) out.feasible_steps = k;
-  if ((bits & kViolUnary) != 0 && (out.violations & kViolUnary) == 0) out.envelope_steps = k;
   out.violations |= bits;
 }
 
-/// Records a separation loss at predicted step k (0-based), once a step however many
-/// aircraft it is lost to.
-TMA_HD inline void note_separation_loss(RolloutAircraft& out, int k) {
+/// Records a separation loss at predicted step k (0-based), `level` deep (separation_level).
+TMA_HD inline void note_separation_loss(RolloutAircraft& out, int k, int level) {
   note_violations(out, kViolSeparation, k);
-  if (out.last_loss_step == k) return;
-  out.last_loss_step = k;
-  ++out.loss_steps;
+  if (level < out.closest_level) out.closest_level = level;
 }
 
 /// Whether the aircraft has left its envelope in this rollout: its trajectory is then
@@ -68,19 +64,26 @@ TMA_HD inline void note_separation_loss(RolloutAircraft& out, int k) {
 TMA_HD inline bool has_left_envelope(const RolloutAircraft& out) { return (out.violations & kViolUnary) != 0; }
 
 /// One sample's share of the survival that ranks plans when none is feasible
-/// (smc_kernels.hpp survival_of): the predicted steps flown inside the envelope and
-/// separated, and whether the plan left the envelope. Counting only the steps before the
-/// first failure, every plan of an aircraft that could not avoid a loss at its first step
-/// held 0, and the ranking had nothing to choose by; now the plans that end the conflict
-/// sooner hold more.
-TMA_HD inline int steps_held(const RolloutAircraft& out) { return out.envelope_steps - out.loss_steps; }
+/// (smc_kernels.hpp survival_of), in levels: kSeparationLevels + 1 for each predicted step
+/// before the first failure, then the closest it came to another aircraft (0 ..
+/// kSeparationLevels); and whether the plan left the envelope.
+/// The steps before the first failure come first: in a receding horizon a loss far ahead
+/// may still be resolved by later updates, one at the next step is flown. The closest
+/// approach then tells apart plans whose first failure is as early: counting only the
+/// steps, every plan of an aircraft that could not avoid a loss at its first step scored
+/// 0 and the advice drifted at random; counting the separated steps after the loss, the
+/// shortest loss won, which for two arrivals meeting head-on is flying straight at each
+/// other (mixed scenario, cpu profile, seed 3, plant seed 103: 0.19 NM and 96 m apart).
+TMA_HD inline int survival_steps(const RolloutAircraft& out) {
+  return (kSeparationLevels + 1) * out.feasible_steps + out.closest_level;
+}
 TMA_HD inline double sample_survival(const RolloutAircraft& out) {
-  return survival_of(steps_held(out), has_left_envelope(out) ? 1 : 0);
+  return survival_of(survival_steps(out), has_left_envelope(out) ? 1 : 0);
 }
 
 /// The outcome before the first step: nothing failed, every step held.
 TMA_HD inline RolloutAircraft fresh_rollout_aircraft(int horizon) {
-  return RolloutAircraft{0.0f, 0u, 0, horizon, horizon, 0, -1};
+  return RolloutAircraft{0.0f, 0u, 0, horizon, kSeparationLevels};
 }
 
 /// Floor of J_T before the log: a feasible plan never scores exactly zero weight.
@@ -318,8 +321,9 @@ TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls
       for (int j = i + 1; j < n; ++j) {
         if (!checks_separation(landed_before[j], out[j])) continue;
         if (!separated(planning, s[i], s[j])) {
-          note_separation_loss(out[i], k);
-          note_separation_loss(out[j], k);
+          const int level = separation_level(planning, s[i], s[j]);
+          note_separation_loss(out[i], k, level);
+          note_separation_loss(out[j], k, level);
         }
       }
     }

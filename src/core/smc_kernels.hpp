@@ -10,6 +10,7 @@
 #include "model_settings.hpp"
 #include "philox.hpp"
 #include "problem.hpp"
+#include "separation.hpp"
 #include "smc_settings.hpp"
 
 namespace tma {
@@ -94,11 +95,11 @@ TMA_HD inline int systematic_ancestor(const double* cdf, int count, double u0, i
 }
 
 /// The survival of one (particle, aircraft) over an iteration's samples, in one double: the
-/// predicted steps its plan held (rollout.hpp sample_survival), summed over the samples,
-/// less kEnvelopeFailure for each sample in which the plan left the aircraft's envelope (a
+/// survival steps of its plan (rollout.hpp survival_steps), summed over the samples, less
+/// kEnvelopeFailure for each sample in which the plan left the aircraft's envelope (a
 /// unary constraint failed: the floor, a speed limit, the fuel). Both parts are exact and
-/// can be told apart: the steps sum to less than 2^32 (at most 65,535 samples of at most 32
-/// steps) and 2^32 times the failures (at most 2^16) stays under 2^53.
+/// can be told apart: the steps sum to less than 2^32 (at most 65,535 samples of at most
+/// 65 x 32 + 64) and 2^32 times the failures (at most 2^16) stays under 2^53.
 /// Why they are told apart: a rollout stops stepping an aircraft that left its envelope, so
 /// from there on it is no longer checked against the others. Ranked by the fewest failed
 /// aircraft first, a plan that dived an arrival out of its envelope (past 250 kt) ranked
@@ -126,13 +127,15 @@ TMA_HD inline double survival_steps_held(double survival) {
 /// feasible it is the Algorithm 1 log-weight (-inf for a failure). When none does, zero
 /// weights everywhere would leave resampling nothing to select by and the population would
 /// drift at random (measured: an arrival given uniform controls stalled into the ground), so
-/// the particles are weighted by how long their plan held, exp(gain * mean steps held),
-/// which pulls the population back towards feasibility; a sample that left the envelope
-/// costs H + 1 steps more, more than any plan can hold.
+/// the particles are weighted by how long their plan held, exp(gain * mean steps before
+/// the first failure), which pulls the population back towards feasibility; the closest
+/// approach adds less than one step, and a sample that left the envelope costs H + 1
+/// steps, more than any plan can hold.
 TMA_HD inline double resampling_log_weight(double log_w, double survival, int samples, bool any_feasible,
                                            double gain_per_step, int horizon) {
   if (any_feasible) return log_w;
-  const double steps = survival_steps_held(survival) -
+  const double per_step = static_cast<double>(kSeparationLevels + 1);
+  const double steps = survival_steps_held(survival) / per_step -
                        static_cast<double>(horizon + 1) * survival_envelope_failures(survival);
   return gain_per_step * steps / static_cast<double>(samples);
 }

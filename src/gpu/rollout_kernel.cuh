@@ -242,6 +242,17 @@ __global__ void __maxnreg__(TMA_ROLLOUT_REGISTERS)
         other.z_m = o.z;
         return (o.w != 0.0f) & !separated(planning, s[a], other);
       };
+      // A loss's flag holds its severity, kSeparationLevels - separation_level (1 ..
+      // kSeparationLevels; 0: none), the deepest of the step's losses of the aircraft: the
+      // aircraft's own check and other aircraft's checks of it may write it at once.
+      auto pair_severity = [&](int a, int i, int d) {  // of a pair that lost separation
+        const float4 o = positions[(i + d) * kWarpLanes + lane];
+        AircraftState other;
+        other.x_m = o.x;
+        other.y_m = o.y;
+        other.z_m = o.z;
+        return static_cast<unsigned>(kSeparationLevels - separation_level(planning, s[a], other));
+      };
       auto check_separation = [&]() {
         for (int a = 0; a < A; ++a) {
           const int i = slot + a * warps;
@@ -250,11 +261,15 @@ __global__ void __maxnreg__(TMA_ROLLOUT_REGISTERS)
           if (!checks[a]) continue;
           bool any = false;  // the common case: one predicate, no stores
           for (int d = 1; d <= reach; ++d) any |= pair_lost(a, i, d);
-          if (any) {  // which pairs: flag both aircraft of each
-            lost_flags[i * kWarpLanes + lane] = 1u;
+          if (any) {  // which pairs: flag both aircraft of each, with the loss's severity
+            unsigned worst = 0u;
             for (int d = 1; d <= reach; ++d) {
-              if (pair_lost(a, i, d)) lost_flags[(i + d < n ? i + d : i + d - n) * kWarpLanes + lane] = 1u;
+              if (!pair_lost(a, i, d)) continue;
+              const unsigned severity = pair_severity(a, i, d);
+              worst = severity > worst ? severity : worst;
+              atomicMax(&lost_flags[(i + d < n ? i + d : i + d - n) * kWarpLanes + lane], severity);
             }
+            atomicMax(&lost_flags[i * kWarpLanes + lane], worst);
           }
         }
       };
@@ -264,7 +279,7 @@ __global__ void __maxnreg__(TMA_ROLLOUT_REGISTERS)
           if (i >= n) continue;
           unsigned& flag = lost_flags[i * kWarpLanes + lane];
           if (flag == 0u) continue;
-          if (mine[a]) note_separation_loss(out[a], step);
+          if (mine[a]) note_separation_loss(out[a], step, kSeparationLevels - static_cast<int>(flag));
           flag = 0u;  // before the barrier that precedes the next check
         }
       };
@@ -312,7 +327,7 @@ __global__ void __maxnreg__(TMA_ROLLOUT_REGISTERS)
       for (int a = 0; a < A; ++a) {
         if (!mine[a]) continue;
         out[a].total = rollout_aircraft_costs(pv, slot + a * warps, sums[a]).total;
-        held[a] += steps_held(out[a]);  // the parts of rollout.hpp sample_survival, summed apart
+        held[a] += survival_steps(out[a]);  // the parts of rollout.hpp sample_survival, summed apart
         left_envelope[a] += has_left_envelope(out[a]) ? 1 : 0;
         lw[a] += sample_log_weight(out[a]);
       }

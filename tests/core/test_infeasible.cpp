@@ -68,11 +68,11 @@ TEST(Rollout, ASeparationLossIsCountedFromTheStepItHappens) {
   }
 }
 
-TEST(Rollout, StepsHeldCountTheSeparatedStepsAfterALoss) {
-  // Two departures 2 km apart at one height, flying apart at 150 m/s each: separation is
-  // lost after the first step (5 km, under the 3.25 NM planning minimum) and held after
-  // that. The first failure is at step 0, but the plan held H - 1 steps; side by side on
-  // parallel tracks it holds none.
+TEST(Rollout, AnUnavoidableLossRecordsHowCloseTheAircraftCame) {
+  // Two departures 2 km apart at one height: separation is lost after the first step
+  // whatever they do. Flying apart (150 m/s each, 5 km after the first step) they came no
+  // closer than 5 km; on parallel tracks they stay 2 km apart. The first failure is at step
+  // 0 in both, so only the closest approach tells the plan that ends the conflict.
   const int h = 6;
   SmcProblem p = calm_departure_problem(h);
   p.tasks[0].initial.chi_rad = -0.5f * kPi;  // south
@@ -81,25 +81,43 @@ TEST(Rollout, StepsHeldCountTheSeparatedStepsAfterALoss) {
   second.initial.chi_rad = 0.5f * kPi;  // north
   p.tasks.push_back(second);
   prepare_tasks(p);
+  const SeparationMinima planning = planning_minima(p.model.separation);
   const std::vector<Control> level(2 * h, Control{0.5f, 0.0f, 0.0f});
-  std::vector<RolloutAircraft> out(2);
-  rollout_sample(p.view(), level.data(), nullptr, out.data());
-  for (const RolloutAircraft& o : out) {
-    EXPECT_EQ(o.violations, kViolSeparation);
-    EXPECT_EQ(o.feasible_steps, 0);
-    EXPECT_EQ(o.loss_steps, 1);
-    EXPECT_EQ(steps_held(o), h - 1);
-    EXPECT_EQ(sample_survival(o), static_cast<double>(h - 1));
-  }
-  p.tasks[1].initial.chi_rad = p.tasks[0].initial.chi_rad;  // parallel, 2 km apart
+  std::vector<RolloutAircraft> apart(2), parallel(2);
+  rollout_sample(p.view(), level.data(), nullptr, apart.data());
+  p.tasks[1].initial.chi_rad = p.tasks[0].initial.chi_rad;
   prepare_tasks(p);
-  rollout_sample(p.view(), level.data(), nullptr, out.data());
-  for (const RolloutAircraft& o : out) EXPECT_EQ(steps_held(o), 0);
+  rollout_sample(p.view(), level.data(), nullptr, parallel.data());
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(apart[i].violations, kViolSeparation);
+    EXPECT_EQ(apart[i].feasible_steps, 0);
+    EXPECT_EQ(parallel[i].feasible_steps, 0);
+    EXPECT_NEAR(apart[i].closest_level, kSeparationLevels * 5000.0f / planning.horizontal_m, 1.5f);
+    EXPECT_NEAR(parallel[i].closest_level, kSeparationLevels * 2000.0f / planning.horizontal_m, 1.5f);
+    EXPECT_GT(sample_survival(apart[i]), sample_survival(parallel[i]));
+  }
+}
+
+TEST(Separation, TheLevelOfALossIsTheLargerShareOfTheMinima) {
+  const SeparationMinima m{5556.0f, 304.8f, 0.0f};
+  AircraftState a, b;
+  a.z_m = b.z_m = 1000.0f;
+  b.x_m = 0.5f * m.horizontal_m;
+  EXPECT_EQ(separation_level(m, a, b), kSeparationLevels / 2);
+  b.z_m += 0.76f * m.vertical_m;  // vertically the larger share: floor(64 x 0.76)
+  EXPECT_EQ(separation_level(m, a, b), 3 * kSeparationLevels / 4);
+  EXPECT_EQ(separation_level(m, a, a), 0);
+  b.x_m = 0.9999f * m.horizontal_m;
+  b.z_m = a.z_m;
+  EXPECT_EQ(separation_level(m, a, b), kSeparationLevels - 1);
+  b.x_m = NAN;
+  EXPECT_EQ(separation_level(m, a, b), 0);  // as close as it gets
 }
 
 TEST(Survival, StepsHeldAndEnvelopeFailuresAreToldApartExactly) {
-  // The extremes: 65,535 samples of 32 steps each, every one of them out of the envelope.
-  for (int steps : {0, 1, 17, 65535 * 32}) {
+  // The extremes: 65,535 samples of the most survival steps a 32-step horizon gives, every
+  // one of them out of the envelope.
+  for (int steps : {0, 1, 17, 65535 * ((kSeparationLevels + 1) * 32 + kSeparationLevels)}) {
     for (int failures : {0, 1, 3, 65535}) {
       const double v = survival_of(steps, failures);
       EXPECT_EQ(survival_steps_held(v), static_cast<double>(steps)) << steps << " " << failures;
@@ -131,6 +149,25 @@ TEST(ParticleRank, AnAircraftOutOfItsEnvelopeRanksBelowTwoLossesOfSeparation) {
             resampling_log_weight(-INFINITY, 0.0, samples, false, 2.0, h));
   EXPECT_GT(resampling_log_weight(-INFINITY, 8.0 * 5, samples, false, 2.0, h),
             resampling_log_weight(-INFINITY, 8.0 * 4, samples, false, 2.0, h));
+}
+
+TEST(Survival, ALossLaterRanksAboveADeeperOrAShallowerOneAtTheNextStep) {
+  // In a receding horizon a loss at the next step is flown; one five steps ahead may still
+  // be resolved by later updates. So the steps before the first failure come first, and
+  // the closest approach only tells apart plans whose first failure is as early.
+  const int h = 6;
+  RolloutAircraft now = fresh_rollout_aircraft(h), later = fresh_rollout_aircraft(h), deeper = fresh_rollout_aircraft(h);
+  note_separation_loss(now, 0, 50);
+  note_separation_loss(later, 4, 10);
+  note_separation_loss(later, 5, 5);
+  note_separation_loss(deeper, 0, 50);
+  note_separation_loss(deeper, 1, 20);
+  EXPECT_EQ(later.closest_level, 5);
+  EXPECT_EQ(deeper.closest_level, 20);
+  EXPECT_GT(sample_survival(later), sample_survival(now));
+  EXPECT_GT(sample_survival(now), sample_survival(deeper));
+  note_violations(later, kViolSpeed, 5);  // and out of the envelope at step 5
+  EXPECT_LT(sample_survival(later), sample_survival(deeper));
 }
 
 TEST(SmcOptimiser, WithNoFeasiblePlanTheChosenOneHoldsLongest) {
