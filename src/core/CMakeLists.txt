@@ -5,8 +5,14 @@ add_library(tma_core STATIC
   cpu_backend.cpp
   entry_states.cpp
   flight_quality.cpp
+  fuel_estimate_1.cpp
+  fuel_estimate_2.cpp
+  fuel_estimate_3.cpp
+  fuel_step.cpp
+  local_linear_smoother.cpp
   reference_flight.cpp
   mpc_controller.cpp
+  pchip.cpp
   performance.cpp
   plant.cpp
   smc_optimiser.cpp

@@ -58,4 +58,15 @@ TMA_HD inline real tas_to_cas(real tas_mps, const Air& air) {
 
 TMA_HD inline real tas_to_cas(real tas_mps, real h_m) { return tas_to_cas(tas_mps, isa_air(h_m)); }
 
+/// True airspeed from calibrated airspeed: the inverse of tas_to_cas (impact pressure from
+/// CAS at sea level, then TAS from that impact pressure at the local air), for flight
+/// recorders that log CAS.
+TMA_HD inline real cas_to_tas(real cas_mps, const Air& air) {
+  const real qc = kP0 * (std::pow(1.0f + kRho0 * cas_mps * cas_mps / (7.0f * kP0), 3.5f) - 1.0f);
+  const real p = air.pressure_pa;
+  return std::sqrt(7.0f * p / air.density * (std::pow(qc / p + 1.0f, 1.0f / 3.5f) - 1.0f));
+}
+
+TMA_HD inline real cas_to_tas(real cas_mps, real h_m) { return cas_to_tas(cas_mps, isa_air(h_m)); }
+
 } // namespace tma

@@ -39,28 +39,15 @@
 #include "core/drag.hpp"
 #include "core/fuel_flow.hpp"
 #include "core/thrust.hpp"
+#include "fuel_validation_data.hpp"
 #include "openap_test_data.hpp"
 
 namespace tma::performance {
 namespace {
 
-struct Record {
-  double t_s, alt_ft, tas_mps, vs_fpm, mass_kg, fuel_kgps;
-};
-
-std::vector<Record> load_qar() {
-  const CsvTable csv = CsvTable::load(std::string(TMA_SHARED_DATA_DIR) + "/fuel-validation/flight_a320_qar.csv");
-  const std::size_t t = csv.column("FLIGHT_TIME"), alt = csv.column("ALTI_STD_FT"),
-                    tas = csv.column("TRUE_AIR_SPD_KT"), vs = csv.column("VERT_SPD_FTMN"),
-                    mass = csv.column("MASS_KG"), ff = csv.column("FUEL_FLOW_KGH");
-  std::vector<Record> out;
-  out.reserve(csv.rows());
-  for (std::size_t r = 0; r < csv.rows(); ++r) {
-    out.push_back({csv.number(r, t), csv.number(r, alt), csv.number(r, tas) * kKtToMps, csv.number(r, vs),
-                   csv.number(r, mass), 2.0 * csv.number(r, ff) / 3600.0});
-  }
-  return out;
-}
+using traffic::MeasuredRecord;
+using Record = MeasuredRecord;
+using testing::FlightPhases;
 
 struct Burn {
   double model_kg = 0;
@@ -78,16 +65,16 @@ Burn integrate(const PerformanceParams& p, const std::vector<Record>& q, std::si
   constexpr std::size_t kHalfWindow = 5;  // records (s) each side for dV/dt
   Burn b;
   for (std::size_t i = begin; i < end && i + 1 < q.size(); ++i) {
-    const double dt = q[i + 1].t_s - q[i].t_s;
+    const double dt = q[i + 1].time_s - q[i].time_s;
     if (dt <= 0 || dt > 5 || !use(i)) continue;  // skip gaps
     const std::size_t lo = i >= kHalfWindow ? i - kHalfWindow : 0;
     const std::size_t hi = std::min(q.size() - 1, i + kHalfWindow);
-    const double dvdt = (q[hi].tas_mps - q[lo].tas_mps) / (q[hi].t_s - q[lo].t_s);
+    const double dvdt = (q[hi].tas_mps - q[lo].tas_mps) / (q[hi].time_s - q[lo].time_s);
     const Record& r = q[i];
     const real v = static_cast<real>(r.tas_mps);
-    const real h = static_cast<real>(r.alt_ft) * kFtToM;
+    const real h = static_cast<real>(r.pressure_altitude_m);
     const real m = static_cast<real>(r.mass_kg);
-    const real gamma = std::asin(std::clamp(static_cast<real>(r.vs_fpm) * kFtToM / 60.0f / v, -1.0f, 1.0f));
+    const real gamma = std::asin(std::clamp(static_cast<real>(r.vertical_rate_mps) / v, -1.0f, 1.0f));
     const real required = drag_n(p, AeroConfig::Clean, m, v, h, gamma, 0.0f) + m * kG0 * std::sin(gamma) +
                           m * static_cast<real>(dvdt);
     const ThrustLimits lim = thrust_limits(p, v, h);
@@ -95,7 +82,7 @@ Burn integrate(const PerformanceParams& p, const std::vector<Record>& q, std::si
     b.below_idle += required < lim.idle_n;
     const real thrust = std::clamp(required, lim.idle_n, lim.max_n);
     b.model_kg += static_cast<double>(fuel_flow_kgps(p, thrust)) * dt;
-    b.recorded_kg += r.fuel_kgps * dt;
+    b.recorded_kg += r.fuel_flow_kgps * dt;
     ++b.records;
   }
   return b;
@@ -109,7 +96,7 @@ void report(const char* what, const Burn& b) {
 class PerformanceFuelValidation : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    qar_ = new std::vector<Record>(load_qar());
+    qar_ = new std::vector<Record>(testing::load_qar().records);
     PerformanceCatalog c(testing::openap_dir());
     a320_ = new PerformanceParams(*c.find("A320"));
   }
@@ -124,36 +111,17 @@ std::vector<Record>* PerformanceFuelValidation::qar_ = nullptr;
 PerformanceParams* PerformanceFuelValidation::a320_ = nullptr;
 
 constexpr double kAcceptance = 0.15;
-constexpr double kAirborneAboveFieldFt = 100;
-constexpr double kAirborneTasMps = 60;
-constexpr double kCruiseBandFt = 300;
-constexpr double kVerticalRateFpm = 300;
+constexpr double kVerticalRateMps = 300 * testing::kFtToMetres / 60;
 
 TEST_F(PerformanceFuelValidation, ClimbAndDescentPhasesWithin15Percent) {
   const std::vector<Record>& q = *qar_;
   ASSERT_GT(q.size(), 7000u);
-  const double field_ft = std::min(q.front().alt_ft, q.back().alt_ft);
-  auto airborne = [&](std::size_t i) {
-    return q[i].alt_ft > field_ft + kAirborneAboveFieldFt && q[i].tas_mps > kAirborneTasMps;
-  };
-  double top_ft = 0;
-  for (const Record& r : q) top_ft = std::max(top_ft, r.alt_ft);
-  std::size_t lift_off = q.size(), touch_down = 0, toc = q.size(), tod = 0;
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    if (airborne(i)) {
-      lift_off = std::min(lift_off, i);
-      touch_down = i;
-    }
-    if (q[i].alt_ft >= top_ft - kCruiseBandFt) {
-      toc = std::min(toc, i);
-      tod = i;
-    }
-  }
-  ASSERT_LT(lift_off, toc);
-  ASSERT_LT(toc, tod);
-  ASSERT_LT(tod, touch_down);
+  const FlightPhases ph = testing::find_phases(q);
+  ASSERT_TRUE(ph.valid());
+  const std::size_t lift_off = ph.lift_off, toc = ph.top_of_climb, tod = ph.top_of_descent, touch_down = ph.touch_down;
   std::printf("lift-off %.0f s, top of climb %.0f s (%.0f ft), top of descent %.0f s, touch-down %.0f s\n",
-              q[lift_off].t_s, q[toc].t_s, q[toc].alt_ft, q[tod].t_s, q[touch_down].t_s);
+              q[lift_off].time_s, q[toc].time_s, q[toc].pressure_altitude_m / testing::kFtToMetres, q[tod].time_s,
+              q[touch_down].time_s);
 
   auto all = [](std::size_t) { return true; };
   const Burn climb = integrate(*a320_, q, lift_off, toc, all);
@@ -168,14 +136,15 @@ TEST_F(PerformanceFuelValidation, ClimbAndDescentPhasesWithin15Percent) {
 
 TEST_F(PerformanceFuelValidation, ClimbAndDescentByVerticalRateWithin15Percent) {
   const std::vector<Record>& q = *qar_;
-  const double field_ft = std::min(q.front().alt_ft, q.back().alt_ft);
+  const double field_m = testing::find_phases(q).field_m;
   auto airborne = [&](std::size_t i) {
-    return q[i].alt_ft > field_ft + kAirborneAboveFieldFt && q[i].tas_mps > kAirborneTasMps;
+    return q[i].pressure_altitude_m > field_m + testing::kAirborneAboveFieldFt * testing::kFtToMetres &&
+           q[i].tas_mps > testing::kAirborneTasMps;
   };
   const Burn climb = integrate(*a320_, q, 0, q.size(),
-                               [&](std::size_t i) { return airborne(i) && q[i].vs_fpm > kVerticalRateFpm; });
+                               [&](std::size_t i) { return airborne(i) && q[i].vertical_rate_mps > kVerticalRateMps; });
   const Burn descent = integrate(*a320_, q, 0, q.size(),
-                                 [&](std::size_t i) { return airborne(i) && q[i].vs_fpm < -kVerticalRateFpm; });
+                                 [&](std::size_t i) { return airborne(i) && q[i].vertical_rate_mps < -kVerticalRateMps; });
   report("climb (vs > +300)", climb);
   report("descent (vs < -300)", descent);
   EXPECT_NEAR(climb.ratio(), 1.0, kAcceptance);

@@ -16,6 +16,8 @@ add_library(tma_adapters_traffic STATIC
   json_records_reader.cpp
   kinematics.cpp
   localise.cpp
+  measured_flight.cpp
+  measured_track.cpp
   number_text.cpp
   ourairports.cpp
   passage_csv.cpp
