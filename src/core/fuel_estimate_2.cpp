@@ -1,5 +1,6 @@
 #include "fuel_estimate_2.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "angles.hpp"
@@ -19,12 +20,15 @@ FuelEstimate fuel_estimate_2(const PerformanceParams& p, const std::vector<Recor
     const double dt_s = b.time_s - a.time_s;
     const real dx = b.state.x_m - a.state.x_m, dy = b.state.y_m - a.state.y_m, dz = b.state.z_m - a.state.z_m;
     const real dt = static_cast<real>(dt_s);
-    // Dead reckoning of the distance flown (report eq. FE2 d and v^).
-    const real tas_hat = std::sqrt(dx * dx + dy * dy + dz * dz) / (dt_s > 0 ? dt : 1.0f);
-    if (!usable_step(a.state, b.state, dt_s, tas_hat, settings)) {
+    // The recorded airspeed says whether the aircraft flies; v^ may be far below it (a
+    // circle inside one interval), which is the estimate's known weakness and kept as it is.
+    if (!usable_step(a.state, b.state, dt_s, a.state.tas_mps, settings)) {
       ++out.rejected_steps;
       continue;
     }
+    // Dead reckoning of the distance flown (report eq. FE2 d and v^), floored at 1 m/s as
+    // step_air floors the speed it divides by (a sample repeated at the same position).
+    const real tas_hat = std::max(std::sqrt(dx * dx + dy * dy + dz * dz) / dt, 1.0f);
     AircraftState s = a.state;
     s.mass_kg = mass;
     s.tas_mps = tas_hat;

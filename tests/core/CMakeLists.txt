@@ -8,6 +8,7 @@ tma_add_test(test_core
     test_dynamics.cpp
     test_flow_field.cpp
     test_flight_quality.cpp
+    test_fuel_estimates.cpp
     test_intercept_field.cpp
     test_approach_profile.cpp
     test_infeasible.cpp
