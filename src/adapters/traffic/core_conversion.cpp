@@ -13,6 +13,18 @@ AircraftState to_aircraft_state(const TrackPoint& p, double mass_kg) {
   return s;
 }
 
+std::vector<RecordedSample> to_recorded_samples(const Track& track) {
+  std::vector<RecordedSample> out;
+  out.reserve(track.points.size());
+  for (const TrackPoint& p : track.points) {
+    RecordedSample s;
+    s.time_s = p.time_s;
+    s.state = to_aircraft_state(p, 0.0);
+    out.push_back(s);
+  }
+  return out;
+}
+
 std::optional<Role> to_core_role(TrackRole role) {
   switch (role) {
     case TrackRole::Arrival: return Role::Arrival;
