@@ -10,6 +10,7 @@ tma_add_test(traffic_unit_tests
     clip_resample_test.cpp
     corrupt_input_test.cpp
     geodesy_test.cpp
+    measured_flight_test.cpp
     parsing_test.cpp
     recordings_test.cpp
     temp_dir.cpp
