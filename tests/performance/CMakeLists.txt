@@ -5,6 +5,7 @@ tma_add_test(test_performance
     test_openap_loader.cpp
     test_openap_errors.cpp
     test_performance_catalog.cpp
+    test_openap_real_types.cpp
     test_fuel_validation.cpp
     test_fuel_estimates_validation.cpp
   LIBS tma_adapters_performance tma_adapters_traffic tma_core)

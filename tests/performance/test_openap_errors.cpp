@@ -93,7 +93,8 @@ TEST(PerformanceOpenapErrors, ImplausibleRecordNamesFile) {
 
 TEST(PerformanceOpenapErrors, TypeWithUnknownEngineIsSurrogateNotCrash) {
   ScratchOpenap s;
-  // A new type only in aircraft/: its engine is nowhere and it has no fuel model.
+  // A new type only in aircraft/: its engine is nowhere (and it has no fuel model of its
+  // own, so the default row would need that engine's take-off fuel flow).
   std::string text = testing::read_text(s.path("aircraft/a320.yml"));
   const auto at = text.find("default: CFM56-5B4");
   ASSERT_NE(at, std::string::npos);
@@ -106,7 +107,7 @@ TEST(PerformanceOpenapErrors, TypeWithUnknownEngineIsSurrogateNotCrash) {
   const TypeResolution x = c.resolve("X320");
   EXPECT_TRUE(x.surrogate);
   EXPECT_EQ(x.model_type, "A320");  // nearest by its file's MTOW (78 t)
-  EXPECT_NE(x.reason.find("fuel model"), std::string::npos) << x.reason;
+  EXPECT_NE(x.reason.find("NOPE-1"), std::string::npos) << x.reason;
   EXPECT_TRUE(c.table()[static_cast<std::size_t>(x.index)].surrogate);
 
   const TypeResolution e = c.resolve("E195");

@@ -1,5 +1,5 @@
 // The OpenAP loader against the shared data: the A320 equals the built-in record, and two
-// more types load with plausible values.
+// more types load with plausible values (every type: test_openap_real_types.cpp).
 #include <gtest/gtest.h>
 
 #include "adapters/performance/openap_loader.hpp"
@@ -119,11 +119,15 @@ TEST(PerformanceOpenapLoader, DragFallsBackToAircraftFile) {
   EXPECT_FLOAT_EQ(t.params.flap_cf_c, 0.150f);
 }
 
-TEST(PerformanceOpenapLoader, TypeWithoutFuelModelIsIncompleteNotAnError) {
-  const OpenapType t = load("A20N");  // aircraft file, but no A20N row in fuel_models.csv
-  EXPECT_FALSE(t.complete);
-  EXPECT_NE(t.missing.find("fuel"), std::string::npos) << t.missing;
+TEST(PerformanceOpenapLoader, TypeWithoutFuelModelTakesDefaultRow) {
+  // A20N has an aircraft file but no row in fuel_models.csv: OpenAP's default row (issue 16;
+  // the scale is checked against the CSV in test_openap_real_types.cpp).
+  const OpenapType t = load("A20N");
+  ASSERT_TRUE(t.complete) << t.missing;
+  EXPECT_EQ(t.fuel_source, FuelModelSource::DefaultRow);
+  EXPECT_FALSE(t.params.surrogate);
   EXPECT_FLOAT_EQ(static_cast<float>(t.mtow_kg), 79000);
+  EXPECT_FLOAT_EQ(t.params.fuel_scale, 0.8f);  // ff_to of PW1127G-JM, kg/s
 }
 
 TEST(PerformanceOpenapLoader, HandCheckA320Cruise) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <string>
 
@@ -83,7 +84,20 @@ TEST(PerformanceCatalog, SynonymsResolveFlagged) {
   EXPECT_NE(r.reason.find("synonym E190"), std::string::npos) << r.reason;
   EXPECT_TRUE(row_of(c, r).surrogate);
   EXPECT_FLOAT_EQ(row_of(c, r).mtow_kg, 50300);
-  // b733,b734: B734 has no data either, and B733's MTOW is unknown -> the A320.
+  // b733,b734: B734 has data (the default fuel row, issue 16) -> B734, flagged.
+  const TypeResolution b = c.resolve("B733");
+  EXPECT_TRUE(b.surrogate);
+  EXPECT_EQ(b.model_type, "B734");
+  EXPECT_NE(b.reason.find("synonym B734"), std::string::npos) << b.reason;
+  EXPECT_TRUE(row_of(c, b).surrogate);
+}
+
+TEST(PerformanceCatalog, SynonymWithoutDataFallsBackToA320) {
+  // A scratch copy where B734's engine is nowhere: B733 -> B734 has no data either, and
+  // B733's MTOW is unknown -> the A320.
+  testing::ScratchOpenap s;
+  ASSERT_TRUE(s.replace("aircraft/b734.yml", "default: CFM56-3B-2", "default: NOPE-3"));
+  PerformanceCatalog c(s.dir());
   const TypeResolution b = c.resolve("B733");
   EXPECT_TRUE(b.surrogate);
   EXPECT_EQ(b.model_type, "A320");
@@ -122,17 +136,30 @@ TEST(PerformanceCatalog, NearestByMtow) {
   // The nearest type changes with the hint: a 400 t hint gets the heaviest type's
   // neighbourhood, not the 50 t answer (unless the data set has one type only).
   EXPECT_EQ(c.resolve("ZZZY", 400000.0).model_type, nearest_type_with_data(c, 400000.0));
-  // A21N has an aircraft file but no fuel model: its nearest type by the file's MTOW, which
-  // wins over a hint.
-  const TypeResolution a = c.resolve("A21N", 40000.0);
+  // A type with an aircraft file but no complete data (here a copy of the folder's first
+  // type whose engine is nowhere): its nearest type by the file's MTOW, which wins over a hint.
+  testing::ScratchOpenap s;
+  const std::vector<std::string> files = OpenapFolder(s.dir()).aircraft_types();
+  ASSERT_FALSE(files.empty());
+  std::string lower = files.front();
+  for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  std::string text = testing::read_text(s.path("aircraft/" + lower + ".yml"));
+  const std::size_t eng = text.find("\nengine:");
+  ASSERT_NE(eng, std::string::npos);
+  const std::size_t def = text.find("default:", eng);
+  ASSERT_NE(def, std::string::npos);
+  text.replace(def, text.find('\n', def) - def, "default: NOPE-0");
+  testing::write_text(s.path("aircraft/zz0x.yml"), text);
+  PerformanceCatalog cs(s.dir());
+  const TypeResolution a = cs.resolve("ZZ0X", 1.0);
   EXPECT_TRUE(a.surrogate);
-  EXPECT_NE(a.reason.find("fuel model"), std::string::npos) << a.reason;
   const std::size_t from = a.reason.find("MTOW (");
   ASSERT_NE(from, std::string::npos) << a.reason;
-  const double a21n_tonnes = std::stod(a.reason.substr(from + 6));
-  EXPECT_GT(a21n_tonnes, 60.0) << "the file's MTOW, not the 40 t hint: " << a.reason;
-  EXPECT_EQ(a.model_type, nearest_type_with_data(c, a21n_tonnes * 1000.0)) << a.reason;
-  EXPECT_TRUE(row_of(c, a).surrogate);
+  const double file_tonnes = std::stod(a.reason.substr(from + 6));
+  EXPECT_GT(file_tonnes, 0.5) << "the file's MTOW, not the 1 kg hint: " << a.reason;
+  EXPECT_NE(a.reason.find("from aircraft file"), std::string::npos) << a.reason;
+  EXPECT_EQ(a.model_type, nearest_type_with_data(cs, file_tonnes * 1000.0)) << a.reason;
+  EXPECT_TRUE(row_of(cs, a).surrogate);
   // Bad hints are ignored.
   EXPECT_EQ(c.resolve("ZZZZ", -5.0).model_type, "A320");
   EXPECT_EQ(c.resolve("ZZZZ", std::nan("")).model_type, "A320");
@@ -144,8 +171,8 @@ TEST(PerformanceCatalog, TypesWithData) {
   for (const char* t : {"A319", "A320", "A321", "B737", "B738", "B739", "CRJ9", "E190", "E195", "E75L"}) {
     EXPECT_NE(std::find(types.begin(), types.end(), t), types.end()) << t;
   }
-  for (const char* t : {"A19N", "A20N", "A21N"}) {  // no fuel model in fuel_models.csv
-    EXPECT_EQ(std::find(types.begin(), types.end(), t), types.end()) << t;
+  for (const char* t : {"A19N", "A20N", "A21N", "B752", "B77W"}) {  // the default fuel row (issue 16)
+    EXPECT_NE(std::find(types.begin(), types.end(), t), types.end()) << t;
   }
   ASSERT_NE(c.find("a320"), nullptr);
   EXPECT_EQ(c.find("ZZZZ"), nullptr);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 #include <vector>
 
@@ -92,6 +93,13 @@ int run(const tools::FuelOptions& o) {
               d.airport.tma_radius_m / 1000.0, traffic.airport.name.c_str(),
               o.interval_s > 0 ? (std::to_string(static_cast<int>(o.interval_s)) + " s").c_str() : "recorded");
   std::printf("total F1 %.0f kg, F2 %.0f kg, F3 %.0f kg, mean of F1 and F2 %.0f kg\n", t1, t2, t3, 0.5 * (t1 + t2));
+  // Which model each type flown got (issue 16): own data, the default fuel row, a borrowed
+  // drag polar, or a surrogate of another type.
+  std::map<std::string, std::string> models;
+  for (const Row& r : rows) {
+    if (r.type != "-") models.emplace(r.type, catalog.model_of(r.type).summary());
+  }
+  for (const auto& [type, model] : models) std::printf("  %-5s %s\n", type.c_str(), model.c_str());
   std::printf("rejected while reading: %s\nrejected while cleaning: %s\n", traffic.read_rejections.summary().c_str(),
               traffic.cleaning_rejections.summary().c_str());
 

@@ -1,5 +1,6 @@
 #include "performance_catalog.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -28,6 +29,14 @@ PerformanceCatalog::PerformanceCatalog(const std::string& openap_dir) {
       OpenapType t = load_openap_type(folder, type);
       if (t.complete) {
         complete_.emplace(type, t.params);
+        TypeModel m;
+        m.type = type;
+        m.mtow_kg = t.mtow_kg;
+        m.fuel_model = describe_fuel_model(t);
+        m.drag_polar = describe_drag_polar(t);
+        m.default_fuel_row = t.fuel_source == FuelModelSource::DefaultRow;
+        m.borrowed_drag = t.drag_source == DragPolarSource::Borrowed;
+        models_.emplace(type, m);
       } else {
         incomplete_mtow_.emplace(type, t.mtow_kg);
         incomplete_why_.emplace(type, t.missing);
@@ -35,7 +44,47 @@ PerformanceCatalog::PerformanceCatalog(const std::string& openap_dir) {
     }
     synonyms_ = folder.synonyms();
   }
-  if (complete_.find(kFallbackType) == complete_.end()) complete_.emplace(kFallbackType, a320_performance());
+  if (complete_.find(kFallbackType) == complete_.end()) {
+    complete_.emplace(kFallbackType, a320_performance());
+    TypeModel m;
+    m.type = kFallbackType;
+    m.mtow_kg = static_cast<double>(a320_performance().mtow_kg);
+    m.fuel_model = "own (built-in A320 record)";
+    m.drag_polar = "own (built-in A320 record)";
+    models_[kFallbackType] = m;
+  }
+}
+
+std::string TypeModel::summary() const {
+  if (surrogate) return "full surrogate of " + surrogate_of + (reason.empty() ? "" : ": " + reason);
+  return "fuel model " + fuel_model + "; drag polar " + drag_polar;
+}
+
+std::vector<TypeModel> PerformanceCatalog::type_models() const {
+  std::vector<TypeModel> out;
+  std::vector<std::string> types;
+  for (const auto& [type, m] : models_) types.push_back(type);
+  for (const auto& [type, mtow] : incomplete_mtow_) types.push_back(type);
+  std::sort(types.begin(), types.end());
+  for (const std::string& t : types) out.push_back(model_of(t));
+  return out;
+}
+
+TypeModel PerformanceCatalog::model_of(const std::string& icao_type, std::optional<double> mtow_hint_kg) const {
+  const std::string type = normalise_type(icao_type);
+  const auto it = type.empty() ? models_.end() : models_.find(type);
+  if (it != models_.end()) return it->second;
+  const TypeResolution r = surrogate_for(type, mtow_hint_kg);
+  TypeModel m;
+  m.type = type;
+  const auto known = incomplete_mtow_.find(type);
+  m.mtow_kg = known != incomplete_mtow_.end() ? known->second : 0.0;
+  m.surrogate = true;
+  m.surrogate_of = r.model_type;
+  m.fuel_model = "surrogate of " + r.model_type;
+  m.drag_polar = "surrogate of " + r.model_type;
+  m.reason = r.reason;
+  return m;
 }
 
 std::vector<std::string> PerformanceCatalog::types_with_data() const {
@@ -119,6 +168,19 @@ TypeResolution PerformanceCatalog::surrogate_for(const std::string& type,
   return r;
 }
 
+std::string type_models_markdown(const PerformanceCatalog& catalog) {
+  std::string out = "| type | MTOW | fuel model | drag polar |\n|---|---|---|---|\n";
+  for (const TypeModel& m : catalog.type_models()) {
+    const std::string mtow = m.mtow_kg > 0 ? tonnes(m.mtow_kg) : "-";
+    if (m.surrogate) {
+      out += "| " + m.type + " | " + mtow + " | full surrogate of " + m.surrogate_of + " | (" + m.reason + ") |\n";
+    } else {
+      out += "| " + m.type + " | " + mtow + " | " + m.fuel_model + " | " + m.drag_polar + " |\n";
+    }
+  }
+  return out;
+}
+
 TypeResolution PerformanceCatalog::resolve(const std::string& icao_type, std::optional<double> mtow_hint_kg) {
   const std::string type = normalise_type(icao_type);
   TypeResolution r;
@@ -130,6 +192,7 @@ TypeResolution PerformanceCatalog::resolve(const std::string& icao_type, std::op
   }
   r.requested_type = icao_type;
   r.index = row(r.model_type, r.surrogate);
+  r.model = models_.at(r.model_type).summary();
   return r;
 }
 

@@ -3,7 +3,9 @@
 /// @brief Resolves any ICAO aircraft type to a row of a performance table (SPEC "Unknown
 /// aircraft types"): the type's own OpenAP data, else a flagged surrogate from OpenAP's
 /// synonym table, else the nearest type with data by MTOW (when the MTOW is known), else the
-/// A320. An aircraft is never dropped because its type is unknown.
+/// A320. An aircraft is never dropped because its type is unknown. A type with an aircraft
+/// file is complete wherever the data allow (the `default` fuel row, a borrowed drag polar:
+/// see openap_loader.hpp), and `type_models()` says which model each type got.
 #include <map>
 #include <optional>
 #include <string>
@@ -21,6 +23,23 @@ struct TypeResolution {
   std::string model_type;      ///< upper-case type whose data is used
   bool surrogate = false;      ///< data borrowed from another type
   std::string reason;          ///< why a surrogate, and which rule chose it; empty otherwise
+  std::string model;           ///< the model type's TypeModel::summary()
+};
+
+/// Which model one type got (issue 16), for listings and logs.
+struct TypeModel {
+  std::string type;          ///< upper case
+  double mtow_kg = 0;        ///< from its aircraft file (the record's for the built-in)
+  bool surrogate = false;    ///< no complete data of its own: flown on `surrogate_of`'s
+  std::string surrogate_of;  ///< the model type of a surrogate
+  std::string fuel_model;    ///< "own (engine)", "default row x s (ff_to of engine)", "surrogate of Y"
+  std::string drag_polar;    ///< "own (dragpolar/)", "own (aircraft file)", "borrowed from X (rule)", "surrogate of Y"
+  std::string reason;        ///< a surrogate's: why, and which rule chose it
+  bool default_fuel_row = false;  ///< complete with OpenAP's `default` fuel row
+  bool borrowed_drag = false;     ///< complete with another type's drag polar
+  /// One phrase: "fuel model own (...); drag polar own (...)", "fuel model default row x
+  /// 0.800 (...); drag polar borrowed from X (...)", "full surrogate of Y: reason".
+  std::string summary() const;
 };
 
 class PerformanceCatalog {
@@ -48,12 +67,18 @@ class PerformanceCatalog {
   std::vector<std::string> types_with_data() const;
   /// Parameters of a type with full data (nullptr when it has none); case-insensitive.
   const PerformanceParams* find(const std::string& icao_type) const;
+  /// Which model each type got: every type with an aircraft file, sorted, and the built-in
+  /// A320 when it stands in for the folder's (or there is no folder).
+  std::vector<TypeModel> type_models() const;
+  /// The model any type string would get (as resolve() would, without adding a row).
+  TypeModel model_of(const std::string& icao_type, std::optional<double> mtow_hint_kg = std::nullopt) const;
 
  private:
   int row(const std::string& model_type, bool surrogate);
   TypeResolution surrogate_for(const std::string& type, std::optional<double> mtow_hint_kg) const;
 
   std::map<std::string, PerformanceParams> complete_;  // upper type -> finalised params
+  std::map<std::string, TypeModel> models_;            // complete types -> their model
   std::map<std::string, double> incomplete_mtow_;      // types with an aircraft file only
   std::map<std::string, std::string> incomplete_why_;
   std::map<std::string, std::string> synonyms_;        // upper orig -> upper new
@@ -61,5 +86,9 @@ class PerformanceCatalog {
   std::vector<std::string> table_types_;
   std::map<std::pair<std::string, bool>, int> rows_;
 };
+
+/// The catalogue's type_models() as a Markdown table (type, MTOW, fuel model, drag polar),
+/// for `tma-sim --list-types` and the README.
+std::string type_models_markdown(const PerformanceCatalog& catalog);
 
 } // namespace tma::performance
