@@ -191,7 +191,7 @@ void read_flaps(const YamlFields& f, Polar& p) {
 /// `flaps_fallback`), else the drag block of its aircraft file `ac` (may be null); nothing
 /// when it has neither. `source` says which.
 std::optional<Polar> own_polar(const OpenapFolder& folder, const std::string& type, const YamlFields* ac,
-                               const YamlFields& flaps_fallback, DragPolarSource& source) {
+                               const YamlFields& flaps_fallback, DragPolarSource& source, std::string& file) {
   Polar p;
   const std::string dp_path = folder.dragpolar_file(type);
   if (!dp_path.empty()) {
@@ -201,6 +201,7 @@ std::optional<Polar> own_polar(const OpenapFolder& folder, const std::string& ty
     p.cd0_gear = dp.number("gears", 0.0, 0.2);
     read_flaps(dp.has("flaps") ? dp : flaps_fallback, p);
     source = DragPolarSource::DragpolarFile;
+    file = dp_path;
     return p;
   }
   if (ac == nullptr || !ac->has("drag")) return std::nullopt;
@@ -209,18 +210,20 @@ std::optional<Polar> own_polar(const OpenapFolder& folder, const std::string& ty
   p.cd0_gear = ac->number("drag.gears", 0.0, 0.2);
   read_flaps(*ac, p);
   source = DragPolarSource::AircraftFile;
+  file = ac->file();
   return p;
 }
 
 /// The own polar of another type (a donor), with its flaps from its own files where they
 /// have them, else from the borrower's aircraft file.
-std::optional<Polar> donor_polar(const OpenapFolder& folder, const std::string& donor, const YamlFields& borrower_ac) {
+std::optional<Polar> donor_polar(const OpenapFolder& folder, const std::string& donor, const YamlFields& borrower_ac,
+                                 std::string& file) {
   const std::string ac_path = folder.aircraft_file(donor);
   std::optional<YamlFields> ac;
   if (!ac_path.empty()) ac = YamlFields::load(ac_path);
   const YamlFields& flaps = ac && ac->has("flaps") ? *ac : borrower_ac;
   DragPolarSource ignored = DragPolarSource::DragpolarFile;
-  return own_polar(folder, donor, ac ? &*ac : nullptr, flaps, ignored);
+  return own_polar(folder, donor, ac ? &*ac : nullptr, flaps, ignored, file);
 }
 
 std::string tonnes(double kg) {
@@ -238,7 +241,7 @@ std::optional<Polar> borrowed_polar(const OpenapFolder& folder, OpenapType& out,
   for (const auto& [table, name] : tables) {
     const auto it = table->find(out.type);
     if (it == table->end() || it->second == out.type) continue;
-    if (std::optional<Polar> p = donor_polar(folder, it->second, ac)) {
+    if (std::optional<Polar> p = donor_polar(folder, it->second, ac, out.drag_file)) {
       out.drag_from = it->second;
       out.drag_rule = std::string("synonym in ") + name;
       return p;
@@ -259,7 +262,7 @@ std::optional<Polar> borrowed_polar(const OpenapFolder& folder, OpenapType& out,
   if (best.empty()) return std::nullopt;
   out.drag_from = best;
   out.drag_rule = "nearest MTOW: " + tonnes(best_mtow) + " against " + tonnes(out.mtow_kg);
-  return donor_polar(folder, best, ac);
+  return donor_polar(folder, best, ac, out.drag_file);
 }
 
 std::string fixed(double v, int decimals) {
@@ -297,7 +300,7 @@ OpenapType load_openap_type(const OpenapFolder& folder, const std::string& type_
   // both; the dragpolar file is the newer fit), else borrowed. Flaps from the drag-polar
   // file when it has them, else from the aircraft file. The polar's coefficients apply to
   // this type's own wing area, as OpenAP's drag.py does with a synonym's polar.
-  std::optional<Polar> polar = own_polar(folder, out.type, &ac, ac, out.drag_source);
+  std::optional<Polar> polar = own_polar(folder, out.type, &ac, ac, out.drag_source, out.drag_file);
   if (!polar) {
     polar = borrowed_polar(folder, out, ac);
     out.drag_source = DragPolarSource::Borrowed;
@@ -387,15 +390,18 @@ std::string describe_fuel_model(const OpenapType& t) {
 }
 
 std::string describe_drag_polar(const OpenapType& t) {
+  // The file as `<folder>/<file>`, e.g. "dragpolar/a320.yml", "aircraft/a19n.yml".
+  const fs::path f(t.drag_file);
+  const std::string file = (f.parent_path().filename() / f.filename()).generic_string();
   switch (t.drag_source) {
     case DragPolarSource::DragpolarFile:
-      return "own (dragpolar/)";
+      return "own (" + file + ")";
     case DragPolarSource::AircraftFile:
-      return "own (aircraft file)";
+      return "own (" + file + " drag block)";
     case DragPolarSource::Borrowed:
       break;
   }
-  return "borrowed from " + t.drag_from + " (" + t.drag_rule + ")";
+  return "borrowed from " + t.drag_from + " (" + t.drag_rule + "; " + file + ")";
 }
 
 } // namespace tma::performance

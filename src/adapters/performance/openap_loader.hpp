@@ -115,6 +115,7 @@ struct OpenapType {
   std::string engine;        ///< engines.csv row used for the default engine
   std::string engine_asked;  ///< the aircraft file's `engine.default` (differs: a prefix match)
   DragPolarSource drag_source = DragPolarSource::DragpolarFile;
+  std::string drag_file;     ///< file the polar's coefficients were read from (the donor's when borrowed)
   std::string drag_from;     ///< Borrowed: the upper-case type whose polar is used
   std::string drag_rule;     ///< Borrowed: which rule chose it ("synonym in ...", "nearest MTOW ...")
 };
@@ -126,8 +127,9 @@ struct OpenapType {
 OpenapType load_openap_type(const OpenapFolder& folder, const std::string& type);
 
 /// One phrase each for where a complete type's fuel model and drag polar came from, e.g.
-/// "own (fuel_models.csv, CFM56-5B4/P; scale 1.030)", "default row x 0.800 (PW1127G-JM)",
-/// "dragpolar/a320.yml", "aircraft file", "borrowed from A20N (synonym in dragpolar/_synonym.csv)".
+/// "own (CFM56-5B4/P x 1.030 for CFM56-5B4)", "default row x 0.800 (ff_to of PW1127G-JM)",
+/// "own (dragpolar/a320.yml)", "own (aircraft/a19n.yml)",
+/// "borrowed from A20N (synonym in dragpolar/_synonym.csv)".
 std::string describe_fuel_model(const OpenapType& t);
 std::string describe_drag_polar(const OpenapType& t);
 

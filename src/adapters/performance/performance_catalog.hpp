@@ -45,9 +45,10 @@ struct TypeModel {
 class PerformanceCatalog {
  public:
   /// With an empty path only the built-in A320 (`tma::a320_performance()`) is known. With an
-  /// OpenAP folder every type there with full data is loaded once, here; a type with an
-  /// aircraft file but no fuel model or engine row is remembered (with its MTOW) as needing a
-  /// surrogate. The A320 fallback is the folder's A320 when complete, else the built-in.
+  /// OpenAP folder every type there is loaded once, here (with the default fuel row or a
+  /// borrowed drag polar where it lacks its own); a type with an aircraft file that still
+  /// cannot be completed (its engine in no engines.csv row) is remembered (with its MTOW) as
+  /// needing a surrogate. The A320 fallback is the folder's A320 when complete, else the built-in.
   /// Throws PerformanceDataError (a std::runtime_error) naming the file and field when the
   /// folder or a file in it is missing, unreadable or holds bad values.
   explicit PerformanceCatalog(const std::string& openap_dir = {});
