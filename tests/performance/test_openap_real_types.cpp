@@ -313,6 +313,20 @@ TEST(PerformanceRealTypes, NoDefaultRowLeavesSurrogate) {
   EXPECT_FALSE(c.resolve("A320").surrogate);
 }
 
+TEST(PerformanceRealTypes, IncompleteFolderA320IsListedOnceAsTheBuiltIn) {
+  ScratchOpenap s;
+  ASSERT_TRUE(s.replace("aircraft/a320.yml", "default: CFM56-5B4", "default: NOPE-5"));
+  PerformanceCatalog c(s.dir());
+  int a320_rows = 0;
+  for (const TypeModel& m : c.type_models()) {
+    if (m.type != "A320") continue;
+    ++a320_rows;
+    EXPECT_FALSE(m.surrogate);
+    EXPECT_NE(m.fuel_model.find("built-in"), std::string::npos) << m.fuel_model;
+  }
+  EXPECT_EQ(a320_rows, 1);
+}
+
 TEST(PerformanceRealTypes, ListingWithoutFolderIsTheBuiltInA320) {
   PerformanceCatalog c;
   const std::vector<TypeModel> models = c.type_models();

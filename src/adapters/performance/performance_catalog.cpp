@@ -1,8 +1,8 @@
 #include "performance_catalog.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "adapters/performance/openap_loader.hpp"
 #include "core/performance.hpp"
@@ -62,10 +62,10 @@ std::string TypeModel::summary() const {
 
 std::vector<TypeModel> PerformanceCatalog::type_models() const {
   std::vector<TypeModel> out;
-  std::vector<std::string> types;
-  for (const auto& [type, m] : models_) types.push_back(type);
-  for (const auto& [type, mtow] : incomplete_mtow_) types.push_back(type);
-  std::sort(types.begin(), types.end());
+  // Sorted, once each (an incomplete folder A320 is listed as the built-in that stands in).
+  std::set<std::string> types;
+  for (const auto& [type, m] : models_) types.insert(type);
+  for (const auto& [type, mtow] : incomplete_mtow_) types.insert(type);
   for (const std::string& t : types) out.push_back(model_of(t));
   return out;
 }
