@@ -174,6 +174,22 @@ TEST(PerformanceRealTypes, TypeWithoutFuelRowTakesScaledDefaultRow) {
 }
 
 // Every shared type without a row gets the default row with its own engine's ff_to.
+// What the tools log of a type (TypeResolution::note): a surrogate names its model type;
+// a type on the default fuel row says so; a type with all its own data says nothing.
+TEST(PerformanceRealTypes, TheNoteSaysHowATypeIsFlown) {
+  PerformanceCatalog catalog(openap_dir());
+  const TypeResolution default_row = catalog.resolve("b752");
+  EXPECT_TRUE(default_row.partial_data);
+  EXPECT_NE(default_row.note().find("default row"), std::string::npos) << default_row.note();
+  EXPECT_NE(default_row.note().find("b752"), std::string::npos) << default_row.note();  // as requested
+  const TypeResolution own = catalog.resolve("A320");
+  EXPECT_FALSE(own.partial_data);
+  EXPECT_TRUE(own.note().empty()) << own.note();
+  const TypeResolution unknown = catalog.resolve("ZZZ9");
+  ASSERT_TRUE(unknown.surrogate);
+  EXPECT_NE(unknown.note().find("surrogate (" + unknown.model_type + ")"), std::string::npos) << unknown.note();
+}
+
 TEST(PerformanceRealTypes, DefaultRowScaleIsOwnEngineTakeOffFlow) {
   const std::string dir = openap_dir();
   const OpenapFolder folder(dir);

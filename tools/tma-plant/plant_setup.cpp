@@ -13,7 +13,8 @@ PlantSetup load_plant_setup(const std::string& scenario_path, const std::string&
   performance::PerformanceCatalog types(openap_dir);
   auto resolve = [&](const std::string& t) {
     const performance::TypeResolution r = types.resolve(t);
-    if (r.surrogate) spdlog::warn("type {}: flown on a surrogate ({}): {}", t, r.model_type, r.reason);
+    if (r.surrogate) spdlog::warn("{}", r.note());
+    else if (r.partial_data) spdlog::info("{}", r.note());
     return r.index;
   };
   auto lookup = [&](int i) -> const PerformanceParams& { return types.table().at(static_cast<std::size_t>(i)); };

@@ -69,12 +69,8 @@ LoadedRun load_run(const SimOptions& o) {
   performance::PerformanceCatalog& types = *run.types;
   auto resolve = [&](const std::string& t) {
     const performance::TypeResolution r = types.resolve(t);
-    if (r.surrogate) {
-      spdlog::warn("type {}: flown on a surrogate ({}): {}", t, r.model_type, r.reason);
-    } else {
-      const performance::TypeModel m = types.model_of(t);
-      if (m.default_fuel_row || m.borrowed_drag) spdlog::info("type {}: {}", t, m.summary());
-    }
+    if (r.surrogate) spdlog::warn("{}", r.note());
+    else if (r.partial_data) spdlog::info("{}", r.note());
     return r.index;
   };
   auto lookup = [&](int i) -> const PerformanceParams& { return types.table().at(static_cast<std::size_t>(i)); };

@@ -192,8 +192,16 @@ TypeResolution PerformanceCatalog::resolve(const std::string& icao_type, std::op
   }
   r.requested_type = icao_type;
   r.index = row(r.model_type, r.surrogate);
-  r.model = models_.at(r.model_type).summary();
+  const TypeModel& m = models_.at(r.model_type);
+  r.model = m.summary();
+  r.partial_data = !r.surrogate && (m.default_fuel_row || m.borrowed_drag);
   return r;
+}
+
+std::string TypeResolution::note() const {
+  if (surrogate) return "type " + requested_type + ": flown on a surrogate (" + model_type + "): " + reason;
+  if (partial_data) return "type " + requested_type + ": " + model;
+  return {};
 }
 
 } // namespace tma::performance

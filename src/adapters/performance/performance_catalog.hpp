@@ -24,6 +24,11 @@ struct TypeResolution {
   bool surrogate = false;      ///< data borrowed from another type
   std::string reason;          ///< why a surrogate, and which rule chose it; empty otherwise
   std::string model;           ///< the model type's TypeModel::summary()
+  /// Complete, but with OpenAP's default fuel row or another type's drag polar.
+  bool partial_data = false;
+  /// What a tool says of the type when it loads a scenario (empty: nothing to say): for a
+  /// surrogate, a warning; for partial data, which model it got.
+  std::string note() const;
 };
 
 /// Which model one type got (issue 16), for listings and logs.
