@@ -15,9 +15,7 @@
 
 namespace tma::sim {
 
-namespace {
-
-config::SolverConfig load_solver(const SimOptions& o, const std::string& scenario_default) {
+config::SolverConfig solver_config(const SimOptions& o, const std::string& scenario_default) {
   const std::string path = !o.solver_path.empty() ? o.solver_path : scenario_default;
   config::SolverConfig s = path.empty() ? config::SolverConfig{} : config::load_solver_config(path);
   if (o.seed) s.smc.seed = *o.seed;
@@ -27,6 +25,8 @@ config::SolverConfig load_solver(const SimOptions& o, const std::string& scenari
   if (o.backend) s.backend = *o.backend;
   return s;
 }
+
+namespace {
 
 std::unique_ptr<RolloutBackend> make_backend(const config::SolverConfig& s, std::string* chosen) {
   BackendChoice c = tma::make_backend(config::backend_request(s));
@@ -81,7 +81,7 @@ LoadedRun load_run(const SimOptions& o) {
   // The scenario names its default solver profile; the profile's glide angle sets arrival
   // entry heights, so the scenario is read again with the profile's model.
   const config::ScenarioConfig first = config::load_scenario_config(o.scenario_path, ModelSettings{}, resolve, lookup);
-  run.solver = load_solver(o, first.solver_path);
+  run.solver = solver_config(o, first.solver_path);
   run.scenario = config::load_scenario_config(o.scenario_path, run.solver.model, resolve, lookup);
   return run;
 }

@@ -7,6 +7,7 @@
 #include <ostream>
 #include <string>
 
+#include "adapters/config/solver_config.hpp"
 #include "core/closed_loop.hpp"
 
 namespace tma::sim {
@@ -25,6 +26,11 @@ struct SimOptions {
   bool quiet = false;
   bool write_files = true;
 };
+
+/// The solver profile a run uses: `options.solver_path`, else `scenario_default` (else the
+/// built-in defaults), with the options' overrides (seed, particles, iterations, threads,
+/// backend) applied.
+config::SolverConfig solver_config(const SimOptions& options, const std::string& scenario_default);
 
 /// Runs the scenario (each aircraft alone when the scenario says `independent`) and
 /// returns the merged result; `backend_name` (optional) receives the backend used.

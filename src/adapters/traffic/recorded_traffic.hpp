@@ -30,4 +30,10 @@ struct RecordedTraffic {
 RecordedTraffic load_recorded_traffic(const DatasetSpec& dataset, const std::filesystem::path& runways_csv,
                                       const AirportOptions& airport, const CleaningSettings& cleaning);
 
+/// The same with the airport given (e.g. from an airport file, config/airports/*.yaml): the
+/// tracks are localised in its frame (reference point and elevation) and clipped to its
+/// `tma_radius_m`. Throws what the readers throw.
+RecordedTraffic load_recorded_traffic(const DatasetSpec& dataset, const Airport& airport,
+                                      const CleaningSettings& cleaning);
+
 } // namespace tma::traffic
