@@ -129,6 +129,14 @@ void Plant::finish_if_done(std::size_t i) {
   const bool finish_now = [&] {
     if (s.z_m < 0.0f) { r.outcome = Outcome::Failed; r.failure = "flew into the ground"; return true; }
     if (s.mass_kg < perf.oew_kg) { r.outcome = Outcome::Failed; r.failure = "out of fuel"; return true; }
+    // Below half the envelope's minimum speed the point-mass model no longer describes
+    // flight (a stall: drag grows without bound and the speed goes negative); seen with a
+    // recorded departure entering above the envelope's maximum speed, no plan feasible.
+    if (!(s.tas_mps >= 0.5f * model_.envelope.tas_min_mps)) {
+      r.outcome = Outcome::Failed;
+      r.failure = "stalled (TAS below half the envelope's minimum)";
+      return true;
+    }
     if (a.role == Role::Arrival && in_landing_envelope(model_.landing, arrival_rwy_, model_.flow, s)) {
       r.outcome = Outcome::Landed;
       return true;

@@ -139,6 +139,8 @@ TEST(ReflyScenario, DeparturesStartFromTheRunwayAtTheirTakeOffTimes) {
     // Its bearing is where the recording left the TMA.
     if (!p->ends_inside) {
       EXPECT_NEAR(a.desired_bearing_rad, std::atan2(p->exit.y_m, p->exit.x_m), 1e-5);
+      // ... at the height it left with.
+      EXPECT_NEAR(a.target_alt_m, std::clamp(p->exit.z_m, 500.0, 15000.0), 1e-2);
     }
   }
   EXPECT_GE(from_runway, 2);
@@ -214,6 +216,8 @@ TEST(ReflyScenario, YamlReadsBackTheSameScenario) {
     EXPECT_NEAR(x.initial.mass_kg, y.initial.mass_kg, 1e-1);
     if (y.role == Role::Departure) {
       EXPECT_NEAR(wrap_pi(x.desired_bearing_rad - y.desired_bearing_rad), 0.0, 1e-5);
+      EXPECT_NEAR(x.target_alt_m, y.target_alt_m, 1e-2);
+      EXPECT_NEAR(x.target_tas_mps, y.target_tas_mps, 1e-3);
     }
   }
   std::filesystem::remove_all(dir);

@@ -48,6 +48,9 @@ int main(int argc, char** argv) {
   app.add_flag("--whole-passage", o.whole_passage,
                "estimate arrivals' recorded fuel to the end of the track (default: to the landing gate, where the "
                "simulator lands them)");
+  app.add_flag("--spec-departure-targets", o.spec_departure_targets,
+               "departures aim at SPEC's 10,000 m and 128.6 m/s (default: the height and speed their recording left "
+               "the TMA with)");
   app.add_option("--wind", o.wind_yaml, "the scenario's wind block (YAML flow), e.g. \"{kind: iid, iid_sigma_mps: 2}\"")
       ->capture_default_str();
   app.add_option("--seed", o.seed, "optimiser seed (overrides the profile)");

@@ -60,6 +60,7 @@ ReflyRun run_refly(const ReflyOptions& o, std::ostream* progress) {
   rs.arrival_runway = o.arrival_runway;
   rs.departure_runway = o.departure_runway;
   rs.recorded_to_gate = !o.whole_passage;
+  rs.departure_targets_from_data = !o.spec_departure_targets;
   run.scenario = build_refly_scenario(traffic.passages, airport, catalog, model, rs);
   if (run.scenario.scenario.aircraft.empty()) {
     throw std::runtime_error("no flight to fly in the TMA of " + airport.name + " between " +
@@ -119,7 +120,9 @@ int run_refly_tool(const ReflyOptions& o, std::ostream& out, std::ostream* progr
        << s.airport.departure_runway << " (" << s.departure_runway_why << "); TMA " << s.airport.tma_radius_m / 1000
        << " km; solver " << solver.name << " (L " << solver.smc.particles << ", J_max " << solver.smc.iterations
        << ", backend " << run.backend << "); F_s simulated, F_1 and F_2 the report's estimates on the recorded "
-       << "segment (" << (o.whole_passage ? "the whole passage" : "arrivals to the landing gate") << ").\n\n";
+       << "segment (" << (o.whole_passage ? "the whole passage" : "arrivals to the landing gate") << "); departures aim at "
+       << (o.spec_departure_targets ? "SPEC's 10,000 m and 128.6 m/s" : "their recorded exit height and speed")
+       << ".\n\n";
     write_table_markdown(md, run.table);
   }
 

@@ -30,6 +30,7 @@ struct ReflyOptions {
   std::optional<std::string> backend;    ///< overrides the profile's
   double grace_s = 1800;                 ///< flown after the window's end
   std::string arrival_runway, departure_runway;  ///< "" = from the data
+  bool spec_departure_targets = false;  ///< SPEC's 10,000 m / 128.6 m/s instead of the recorded exit
   bool whole_passage = false;            ///< arrivals' recorded segment to the track's end, not the gate
   std::string wind_yaml = "{kind: correlated}";
   traffic::CleaningSettings cleaning;

@@ -54,6 +54,10 @@ std::string where_fuel_went(const ReflyRow& r) {
       << (r.sim_turn_deg > r.recorded_turn_deg + 300 ? " (a loop)" : "");
     sep = "; ";
   }
+  if (r.role == "departure" && r.sim_end_z_m > r.recorded_end_z_m + 300) {
+    w << sep << "left " << r.sim_end_z_m - r.recorded_end_z_m << " m higher than recorded";
+    sep = "; ";
+  }
   if (r.level_share > 0.4) {
     w << sep << "level for " << 100 * r.level_share << " % of its steps";
     sep = "; ";
@@ -142,6 +146,15 @@ ReflyTable make_refly_table(const ReflyScenario& s, const SimResult& sim, const 
     const std::vector<TrajectoryRow> rows = rows_of(sim.trajectory, a.id);
     r.sim_turn_deg = flight_quality(a.role, rows).total_turn_deg;
     r.recorded_turn_deg = recorded_turn_deg(f.recorded);
+    if (!rows.empty()) {
+      r.sim_end_z_m = rows.back().state.z_m;
+      r.sim_end_tas_mps = rows.back().state.tas_mps;
+    }
+    if (!f.recorded.points.empty()) {
+      r.recorded_end_z_m = f.recorded.points.back().z_m;
+      const traffic::TrackPoint& e = f.recorded.points.back();
+      r.recorded_end_tas_mps = traffic::is_known(e.tas_mps) ? e.tas_mps : e.ground_speed_mps;
+    }
     int level = 0;
     for (const TrajectoryRow& t : rows) level += std::fabs(t.control.climb_rad) < 0.5f * kDegToRad;
     r.level_share = rows.empty() ? 0.0 : static_cast<double>(level) / static_cast<double>(rows.size());
@@ -164,7 +177,8 @@ void write_table_csv(const std::string& path, const ReflyTable& t) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot write");
   out << "id,type,model,role,start,outcome,finished_in_window,separation_loss_steps,fs_kg,f1_kg,f2_kg,mean_f1_f2_kg,"
-         "saving_pct,sim_time_s,recorded_time_s,sim_turn_deg,recorded_turn_deg,release_delay_s,level_share,where\n";
+         "saving_pct,sim_time_s,recorded_time_s,sim_turn_deg,recorded_turn_deg,release_delay_s,level_share,"
+         "sim_end_z_m,recorded_end_z_m,sim_end_tas_mps,recorded_end_tas_mps,where\n";
   auto q = [](const std::string& s) { return "\"" + s + "\""; };
   for (const ReflyRow& r : t.rows) {
     out << q(r.id) << ',' << r.type << ',' << r.model << ',' << r.role << ',' << q(r.start) << ',' << q(r.outcome)
@@ -173,37 +187,39 @@ void write_table_csv(const std::string& path, const ReflyTable& t) {
       out << num(r.fs_kg, 3) << ',' << num(r.f1_kg, 3) << ',' << num(r.f2_kg, 3) << ',' << num(r.mean_kg, 3) << ','
           << num(r.saving_pct, 3) << ',' << num(r.sim_time_s, 0) << ',' << num(r.recorded_time_s, 0) << ','
           << num(r.sim_turn_deg, 1) << ',' << num(r.recorded_turn_deg, 1) << ',' << num(r.release_delay_s, 0) << ','
-          << num(r.level_share, 3);
+          << num(r.level_share, 3) << ',' << num(r.sim_end_z_m, 0) << ',' << num(r.recorded_end_z_m, 0) << ','
+          << num(r.sim_end_tas_mps, 1) << ',' << num(r.recorded_end_tas_mps, 1);
     } else {
-      out << ",,,,,,,,,,";
+      out << ",,,,,,,,,,,,,,";
     }
     out << ',' << q(r.where) << '\n';
   }
   const ReflyTotals& s = t.totals;
   out << "\"total\",,,,,\"" << s.simulated << " flown of " << s.flights << "\",,," << num(s.fs_kg, 3) << ','
       << num(s.f1_kg, 3) << ',' << num(s.f2_kg, 3) << ',' << num(s.mean_kg, 3) << ',' << num(s.saving_pct, 3)
-      << ",,,,,,,\n";
+      << ",,,,,,,,,,,\n";
 }
 
 void write_table_markdown(std::ostream& out, const ReflyTable& t) {
   out << "| flight | type | model | role | start | outcome | F_s kg | F_1 kg | F_2 kg | mean kg | saving % | "
-         "time s (sim / rec) | turn deg (sim / rec) | where the fuel went |\n";
-  out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "time s (sim / rec) | turn deg (sim / rec) | end height m (sim / rec) | where the fuel went |\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ReflyRow& r : t.rows) {
     out << "| " << r.id << " | " << r.type << " | " << r.model << " | " << r.role << " | " << r.start << " | "
         << r.outcome << " | ";
     if (r.simulated) {
       out << num(r.fs_kg, 1) << " | " << num(r.f1_kg, 1) << " | " << num(r.f2_kg, 1) << " | " << num(r.mean_kg, 1)
           << " | " << num(r.saving_pct, 1) << " | " << num(r.sim_time_s, 0) << " / " << num(r.recorded_time_s, 0)
-          << " | " << num(r.sim_turn_deg, 0) << " / " << num(r.recorded_turn_deg, 0) << " | " << r.where << " |\n";
+          << " | " << num(r.sim_turn_deg, 0) << " / " << num(r.recorded_turn_deg, 0) << " | " << num(r.sim_end_z_m, 0)
+          << " / " << num(r.recorded_end_z_m, 0) << " | " << r.where << " |\n";
     } else {
-      out << " |  |  |  |  |  |  | " << r.where << " |\n";
+      out << " |  |  |  |  |  |  |  | " << r.where << " |\n";
     }
   }
   const ReflyTotals& s = t.totals;
   out << "| **total** | | | | | " << s.simulated << " flown of " << s.flights << " | **" << num(s.fs_kg, 1) << "** | "
       << num(s.f1_kg, 1) << " | " << num(s.f2_kg, 1) << " | **" << num(s.mean_kg, 1) << "** | **"
-      << num(s.saving_pct, 1) << "** | | | |\n\n";
+      << num(s.saving_pct, 1) << "** | | | | |\n\n";
   out << "Outcomes: " << s.landed << " landed and " << s.exited << " exited by the window's end, "
       << s.finished_after_window << " finished after it, " << s.not_finished << " not finished, " << s.failed
       << " failed, " << s.lost_separation << " lost separation, " << s.not_flown << " not flown.\n\n";

@@ -27,6 +27,8 @@ struct ReflyRow {
   double sim_time_s = 0, recorded_time_s = 0;
   double sim_turn_deg = 0, recorded_turn_deg = 0;
   double release_delay_s = 0;
+  double sim_end_z_m = 0, recorded_end_z_m = 0;      ///< at the simulated finish / the recorded segment's end
+  double sim_end_tas_mps = 0, recorded_end_tas_mps = 0;
   double level_share = 0;        ///< share of the simulated steps flown level (|climb| < 0.5 deg)
   std::string where;             ///< where the fuel went, for a flight worse than recorded
 };

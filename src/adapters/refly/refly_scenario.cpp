@@ -6,7 +6,9 @@
 
 #include "adapters/traffic/core_conversion.hpp"
 #include "adapters/traffic/track_interpolation.hpp"
+#include "core/angles.hpp"
 #include "core/entry_states.hpp"
+#include "core/runway_frame.hpp"
 
 namespace tma::refly {
 namespace {
@@ -80,6 +82,28 @@ std::optional<double> first_time_within(const traffic::Track& track, double x_m,
       if (dist(traffic::interpolate(p[k - 1], p[k], mid)) <= radius_m) hi = mid; else lo = mid;
     }
     return p[k - 1].time_s + hi * (p[k].time_s - p[k - 1].time_s);
+  }
+  return std::nullopt;
+}
+
+std::optional<double> first_time_on_final(const traffic::Track& track, const Runway& runway, double radius_m,
+                                          double cone_rad) {
+  const RunwayFrame f = runway.frame();
+  const std::vector<traffic::TrackPoint>& p = track.points;
+  auto dist = [&](const traffic::TrackPoint& q) {
+    return std::hypot(q.x_m - runway.threshold_x_m, q.y_m - runway.threshold_y_m);
+  };
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const traffic::TrackPoint& q = p[k];
+    const double course = traffic::is_known(q.track_chi_rad) ? q.track_chi_rad : q.heading_chi_rad;
+    if (!traffic::is_known(q.x_m) || !traffic::is_known(course) || !(dist(q) <= radius_m)) continue;
+    const RunwayPoint w = to_runway_frame(f, static_cast<real>(q.x_m), static_cast<real>(q.y_m));
+    if (!(w.x_m > 0) || std::fabs(std::atan2(w.y_m, w.x_m)) > cone_rad) continue;
+    if (std::fabs(wrap_pi(to_runway_heading(f, static_cast<real>(course)) - kPi)) > 30.0 * kDegToRad) continue;
+    if (k == 0 || dist(p[k - 1]) <= radius_m) return q.time_s;
+    traffic::Track seg;
+    seg.points = {p[k - 1], q};
+    return first_time_within(seg, runway.threshold_x_m, runway.threshold_y_m, radius_m);
   }
   return std::nullopt;
 }
@@ -165,13 +189,24 @@ ReflyScenario build_refly_scenario(const std::vector<traffic::TmaPassage>& passa
     if (*role == Role::Departure) {
       a.desired_bearing_rad = p->ends_inside ? departure_rwy.landing_chi_rad
                                              : static_cast<real>(std::atan2(p->exit.y_m, p->exit.x_m));
+      if (s.departure_targets_from_data && !p->ends_inside) {
+        // Within the scenario file's ranges and the envelope (a target above v_max is moot).
+        if (traffic::is_known(p->exit.z_m)) {
+          a.target_alt_m = static_cast<real>(std::clamp(p->exit.z_m, 500.0, 15000.0));
+        }
+        const AircraftState x = traffic::to_aircraft_state(p->exit, f.mass_kg);
+        if (std::isfinite(x.tas_mps)) {
+          a.target_tas_mps = std::clamp(x.tas_mps, std::max(60.0f, model.envelope.tas_min_mps),
+                                        std::min(300.0f, model.envelope.tas_max_mps));
+        }
+      }
     }
 
     double end_s = p->exit_time_s;
     if (*role == Role::Arrival && p->ends_inside && s.recorded_to_gate) {
       const traffic::Track from_start = cut_track(t, f.start_time_s, p->exit_time_s);
-      if (const auto gate = first_time_within(from_start, arrival_rwy.threshold_x_m, arrival_rwy.threshold_y_m,
-                                              model.landing.radius_m)) {
+      if (const auto gate =
+              first_time_on_final(from_start, arrival_rwy, model.landing.radius_m, 2.0 * model.landing.cone_rad)) {
         end_s = std::max(*gate, f.start_time_s);
       }
     }

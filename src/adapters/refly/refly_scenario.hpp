@@ -16,9 +16,13 @@
 /// - Types resolve through the performance catalogue (surrogates flagged); masses by SPEC:
 ///   departures at MTOW, arrivals at MTOW less 80 % of the fuel (no data set carries one).
 /// - The recorded segment runs from the flight's simulated start to its TMA exit; for an
-///   arrival that lands, to where it first came within the landing envelope's radius of the
-///   arrival runway's threshold (the simulator lands it there), unless asked for the whole
-///   passage.
+///   arrival that lands, to where it was first on final inside the landing envelope's
+///   radius of the arrival runway's threshold (in front of it, within twice the envelope's
+///   cone of the axis, course within 30 deg of the landing heading: the simulator lands it
+///   there), unless asked for the whole passage. A downwind leg that passes inside that
+///   radius does not end it.
+/// - Departures aim at the height and speed their recording left the TMA with (see
+///   ReflySettings::departure_targets_from_data).
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -43,6 +47,10 @@ struct ReflySettings {
   std::string arrival_runway;    ///< "" = the data's most used, else the airport file's
   std::string departure_runway;
   bool recorded_to_gate = true;  ///< arrivals' recorded segment ends at the landing gate
+  /// Departures aim at the height and speed (within the envelope) their recording left the
+  /// TMA with, so that F_s and F_1/F_2 cover the same climb; false: SPEC's targets
+  /// (10,000 m, 128.6 m/s), which make a departure climb higher than recorded.
+  bool departure_targets_from_data = true;
   RunwayMatchSettings runway_match;
 };
 
@@ -106,5 +114,12 @@ traffic::Track cut_track(const traffic::Track& track, double from_s, double to_s
 /// The first time the track comes within `radius_m` of (x, y) horizontally (interpolated on
 /// the segment that crosses), or nothing.
 std::optional<double> first_time_within(const traffic::Track& track, double x_m, double y_m, double radius_m);
+
+/// The first time the track is on final to `runway` inside the landing envelope's radius:
+/// a point in front of the threshold within `radius_m`, within `cone_rad` of the approach
+/// axis, its course within 30 deg of the landing heading; the time it crossed the radius
+/// when the point before was outside it. Nothing when no point is.
+std::optional<double> first_time_on_final(const traffic::Track& track, const Runway& runway, double radius_m,
+                                          double cone_rad);
 
 } // namespace tma::refly

@@ -70,7 +70,10 @@ void write_scenario_yaml(const std::string& path, const ReflyScenario& s, const 
         << (f.surrogate ? ", surrogate " + f.model_type : std::string()) << "\n";
     out << "  - {id: " << quoted(a.id) << ", role: " << (a.role == Role::Arrival ? "arrival" : "departure")
         << ", type: " << quoted(a.type) << ", entry_step: " << a.entry_step;
-    if (a.role == Role::Departure) out << ", desired_bearing_deg: " << chi_to_compass_deg(a.desired_bearing_rad);
+    if (a.role == Role::Departure) {
+      out << ", desired_bearing_deg: " << chi_to_compass_deg(a.desired_bearing_rad)
+          << ", target_altitude_m: " << a.target_alt_m << ", target_tas_mps: " << a.target_tas_mps;
+    }
     out << ",\n     initial: {x_m: " << a.initial.x_m << ", y_m: " << a.initial.y_m << ", z_m: " << a.initial.z_m
         << ", tas_mps: " << a.initial.tas_mps << ", heading_deg: " << chi_to_compass_deg(a.initial.chi_rad)
         << ", mass_kg: " << a.initial.mass_kg << "}}\n";
