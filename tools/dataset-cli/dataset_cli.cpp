@@ -5,22 +5,9 @@
 #include <stdexcept>
 
 #include "adapters/traffic/csv_format_spec.hpp"
-#include "adapters/traffic/number_text.hpp"
 #include "adapters/traffic/utc_time.hpp"
 
 namespace tma::tools {
-namespace {
-
-// A window bound: ISO 8601 UTC or seconds since 1970.
-std::optional<double> parse_time_bound(const std::string& text) {
-  if (const auto iso = traffic::parse_iso8601_utc(text)) return iso;
-  const traffic::ParsedNumber n = traffic::parse_number(text);
-  if (n.status == traffic::NumberStatus::Ok) return n.value;
-  return std::nullopt;
-}
-
-} // namespace
-
 DatasetCli::DatasetCli(CLI::App& app, DatasetOptions& o, double default_radius_km)
     : o_(o), radius_km_(default_radius_km) {
   app.add_option("--format", format_, "data set format: sfo-swim, csv (trrrj columns), json-records")
@@ -53,10 +40,10 @@ std::string DatasetCli::finish() {
   const auto fmt = traffic::parse_dataset_format(format_);
   if (!fmt) return "--format '" + format_ + "' is not one of sfo-swim, csv, json-records";
   o_.dataset.format = *fmt;
-  if (!from_.empty() && !(o_.window.from_s = parse_time_bound(from_))) {
+  if (!from_.empty() && !(o_.window.from_s = traffic::parse_time_bound(from_))) {
     return "--from '" + from_ + "' is not a time (ISO 8601 UTC or epoch s)";
   }
-  if (!to_.empty() && !(o_.window.to_s = parse_time_bound(to_))) {
+  if (!to_.empty() && !(o_.window.to_s = traffic::parse_time_bound(to_))) {
     return "--to '" + to_ + "' is not a time (ISO 8601 UTC or epoch s)";
   }
   if (o_.window.from_s && o_.window.to_s && *o_.window.to_s <= *o_.window.from_s) return "--to must be after --from";

@@ -7,20 +7,8 @@
 #include <iostream>
 #include <optional>
 
-#include "adapters/traffic/number_text.hpp"
 #include "adapters/traffic/utc_time.hpp"
 #include "refly_run.hpp"
-
-namespace {
-
-std::optional<double> parse_time_bound(const std::string& text) {
-  if (const auto iso = tma::traffic::parse_iso8601_utc(text)) return iso;
-  const tma::traffic::ParsedNumber n = tma::traffic::parse_number(text);
-  if (n.status == tma::traffic::NumberStatus::Ok) return n.value;
-  return std::nullopt;
-}
-
-} // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"tma-refly: a recorded window re-flown in closed loop, simulated fuel against the recorded estimates"};
@@ -70,7 +58,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   o.dataset.format = *fmt;
-  const auto f = parse_time_bound(from), t = parse_time_bound(to);
+  const auto f = tma::traffic::parse_time_bound(from), t = tma::traffic::parse_time_bound(to);
   if (!f || !t) {
     std::cerr << "tma-refly: --" << (!f ? "from '" + from : "to '" + to) << "' is not a time (ISO 8601 UTC or epoch s)\n";
     return 2;

@@ -115,4 +115,11 @@ std::string format_iso8601_utc(double time_s) {
   return std::string(buf.data());
 }
 
+std::optional<double> parse_time_bound(const std::string& text) {
+  if (const auto iso = parse_iso8601_utc(text)) return iso;
+  const ParsedNumber n = parse_number(text);
+  if (n.status == NumberStatus::Ok) return n.value;
+  return std::nullopt;
+}
+
 } // namespace tma::traffic

@@ -12,6 +12,9 @@ namespace tma::traffic {
 /// nothing for any other form, for out-of-range fields, and for non-zero UTC offsets.
 std::optional<double> parse_iso8601_utc(std::string_view text);
 
+/// A time-window bound as a user types it: ISO 8601 UTC, or seconds since 1970.
+std::optional<double> parse_time_bound(const std::string& text);
+
 /// Whether a time can be a recording's: from 1970 up to 2100 (a larger number is a unit
 /// mistake, e.g. milliseconds read as seconds, or garbage).
 bool is_plausible_utc(double time_s);
