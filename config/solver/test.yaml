@@ -22,7 +22,10 @@ model:
   # - Guidance that lands: the intercept field joins the runway axis outside the landing
   #   gate (src/core/intercept_field.hpp); the report's circles meet it only at the
   #   threshold, under the 150 m floor, and arrivals looped to enter the envelope.
-  flow_field: {kind: intercept, join_distance_m: 14000, turn_radius_m: 3000, capture_cone_deg: 15}
+  #   An arrival too high for its path has the join point moved out along the extended
+  #   centreline, up to 30 km (src/core/path_stretch.hpp): recorded SFO arrivals enter
+  #   1-3 km above the profile and, with a fixed join point, lost it in loops there.
+  flow_field: {kind: intercept, join_distance_m: 14000, turn_radius_m: 3000, capture_cone_deg: 15, stretch_max_m: 30000}
   # - A reference profile along the distance to go (costs/approach_profile.hpp): height
   #   and speed targets with a level deceleration segment before the gate sized by the
   #   type's own drag, and a progress term scoring the profile time used up (a cost-to-go).

@@ -34,6 +34,12 @@
 /// 40-60 deg and S-turned back (measured).
 /// The distance to go is along these paths plus X_J (parts 2, 3), or along the E4-like arc
 /// to the threshold (part 1), so the descent and progress terms can use it as E5 does.
+///
+/// A stretched path (path_stretch.hpp) moves J out by `extension_m` for one arrival: parts
+/// 2 and 3 use the moved J, the cone of part 1 stays inside the nominal one, and between
+/// the two the final approach course is a corridor of `corridor_halfwidth_m` either side of
+/// the axis that captures as the cone does (a plan that rounds the moved J inside its
+/// horizon is then on course, not sent back out to J).
 #include <cmath>
 
 #include "angles.hpp"
@@ -52,13 +58,14 @@ TMA_HD inline real e4_arc_length_m(real d_m, real abs_theta_rad) {
 }
 
 /// Part 2: the shorter of the two tangent-and-turn paths from q (J's frame, outside both
-/// turn circles) to J heading inbound.
-TMA_HD inline void tangent_and_turn(RunwayPoint q, const FlowFieldSettings& f, real& heading, real& distance_m) {
+/// turn circles) to J heading inbound, then `join_m` along the axis.
+TMA_HD inline void tangent_and_turn(RunwayPoint q, const FlowFieldSettings& f, real join_m, real& heading,
+                                    real& distance_m) {
   const CirclePath up = circle_path(q, 1.0f, f.turn_radius_m);
   const CirclePath lo = circle_path(q, -1.0f, f.turn_radius_m);
   const CirclePath& best = up.length_m <= lo.length_m ? up : lo;
   heading = best.heading;
-  distance_m = best.length_m + f.join_distance_m;
+  distance_m = best.length_m + join_m;
 }
 
 /// Inside a turn circle beyond J, E4 circles through J at least this many times R are the
@@ -84,19 +91,25 @@ TMA_HD inline real capture_heading(RunwayPoint p, const FlowFieldSettings& f) {
 
 /// Heading (runway frame) and distance to go of the intercept field at p.
 TMA_HD inline void intercept_field_at(RunwayPoint p, const FlowFieldSettings& f, real& heading, real& distance_m) {
+  // A stretched path (path_stretch.hpp) moves J out by extension_m; the cone stays where it
+  // is, and between its end and the moved J the final approach course is a corridor.
+  const real join_m = f.join_distance_m + f.extension_m;
   // Relative to the join point: the turn circles are centred (0, +R) and (0, -R) there.
-  const RunwayPoint q{p.x_m - f.join_distance_m, p.y_m};
+  const RunwayPoint q{p.x_m - join_m, p.y_m};
   const real q2 = q.x_m * q.x_m + q.y_m * q.y_m;
   const real two_r_y = 2.0f * f.turn_radius_m * std::fabs(q.y_m);
   const bool beyond_join = q.x_m > 0.0f;
   const real theta = fast_atan2(p.y_m, p.x_m);
-  if (!beyond_join && p.x_m > 0.0f && std::fabs(theta) <= f.capture_cone_rad) {  // 1.
+  const bool in_cone = p.x_m > 0.0f && p.x_m <= f.join_distance_m && std::fabs(theta) <= f.capture_cone_rad;
+  const bool in_corridor = f.extension_m > 0.0f && p.x_m > f.join_distance_m && !beyond_join &&
+                           std::fabs(p.y_m) <= f.corridor_halfwidth_m;
+  if (in_cone || in_corridor) {  // 1.
     heading = capture_heading(p, f);
     distance_m = e4_arc_length_m(std::sqrt(p.x_m * p.x_m + p.y_m * p.y_m), std::fabs(theta));
     return;
   }
   if (q2 >= two_r_y) {  // 2. outside both turn circles
-    tangent_and_turn(q, f, heading, distance_m);
+    tangent_and_turn(q, f, join_m, heading, distance_m);
     return;
   }
   // 3. Inside a turn circle. Beyond J and close to it and the axis, the capture's heading;
@@ -106,7 +119,7 @@ TMA_HD inline void intercept_field_at(RunwayPoint p, const FlowFieldSettings& f,
   // to cut inside the turn.
   const bool tight = beyond_join && q2 < kFinalTurnMinRadius * two_r_y;
   heading = tight ? capture_heading(p, f) : e4_heading_through_join(q);
-  distance_m = e4_distance_through_join_m(q, f.join_distance_m);
+  distance_m = e4_distance_through_join_m(q, join_m);
 }
 
 } // namespace tma

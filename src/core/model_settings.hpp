@@ -150,6 +150,21 @@ struct FlowFieldSettings {
   real capture_max_rad = 30.0f * kDegToRad;
   real join_distance_m = 18000.0f;
   real turn_radius_m = 4000.0f;
+  /// Path stretching (path_stretch.hpp; Intercept only): an arrival higher than its profile
+  /// allows for the guidance's distance to go has its join point moved out along the
+  /// extended centreline, by whole `stretch_step_m`, at most `stretch_max_m` (0: off), until
+  /// the path is long enough to lose the height at its profile's descent angle; a controller
+  /// extends the downwind leg the same way. Height within `stretch_tolerance_m` of the
+  /// profile is left to the descent (the level segment takes up the rest).
+  real stretch_max_m = 0.0f;
+  real stretch_step_m = 1000.0f;
+  real stretch_tolerance_m = 200.0f;
+  /// Beyond the nominal join point, out to the moved one, the final approach course: field
+  /// lines within this of the axis capture onto it, as the cone does inside.
+  real corridor_halfwidth_m = 1000.0f;
+  /// Per aircraft and update, not configured: how far prepare_tasks moved this arrival's
+  /// join point out (AircraftTask::join_extension_m; 0 for a copy of the settings).
+  real extension_m = 0.0f;
 };
 
 /// Everything the rollout needs besides the aircraft themselves.

@@ -33,7 +33,18 @@ struct AircraftTask {
   /// 1: this update the phase's climb limit is lifted (an arrival far below its profile,
   /// after a missed approach, may climb back: flight_envelope.hpp task_envelope).
   int climb_recovery = 0;
+  /// Arrivals: how far this update moves the guidance's join point out (path_stretch.hpp;
+  /// 0: not at all).
+  real join_extension_m = 0;
 };
+
+/// The guidance an arrival follows this update: the configured field, its join point moved
+/// out by the task's extension.
+TMA_HD inline FlowFieldSettings task_flow_field(const FlowFieldSettings& f, const AircraftTask& t) {
+  FlowFieldSettings out = f;
+  out.extension_m = t.join_extension_m;
+  return out;
+}
 
 /// Everything a rollout reads; pointers refer to host or device arrays.
 struct ProblemView {

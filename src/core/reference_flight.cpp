@@ -10,6 +10,7 @@
 #include "flight_envelope.hpp"
 #include "flow_field.hpp"
 #include "landing_envelope.hpp"
+#include "path_stretch.hpp"
 #include "smc_problem.hpp"
 
 namespace tma {
@@ -56,7 +57,13 @@ ReferenceFlight arrival_reference(const PerformanceParams& perf, const ModelSett
   ReferenceFlight r;
   AircraftState s = entry;
   const ApproachProfile p = approach_profile_for(perf, m, s);  // the type's: once
+  const real join_limit = join_limit_m(runway, m.tma_radius_m, m.flow.turn_radius_m);
   for (int k = 0; k < kMaxSteps; ++k) {
+    // The stretch, worked out afresh every 10 s as the planner's is every update.
+    if (k % 10 == 0) {
+      m.flow.extension_m = join_extension_m(to_runway_frame(runway, s.x_m, s.y_m), to_runway_heading(runway, s.chi_rad),
+                                            s.z_m, s.tas_mps, p, m.flow, join_limit);
+    }
     const FlowSample flow = flow_sample_at(runway, m.flow, s.x_m, s.y_m);
     if (in_landing_envelope(m.landing, runway, flow, s)) {
       r.reached = true;

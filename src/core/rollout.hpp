@@ -158,7 +158,7 @@ TMA_HD inline bool accumulate_step_terms(const ProblemView& pv, const AircraftTa
                                          const AircraftState& s, int j, TermSums& sums) {
   const ModelSettings& m = pv.model;
   if (t.role == Role::Arrival) {
-    const FlowSample flow = flow_sample_at(pv.arrival_runway, m.flow, s.x_m, s.y_m);
+    const FlowSample flow = flow_sample_at(pv.arrival_runway, task_flow_field(m.flow, t), s.x_m, s.y_m);
     sums.a += arrival_heading_score(pv.arrival_runway, flow, s.chi_rad, m.scales.heading_rad);
     if (m.profile.enabled) {
       sums.b += profile_height_score(t.profile, flow.distance_m, s.z_m, m.profile.angle_scale_rad,
@@ -180,7 +180,11 @@ TMA_HD inline bool accumulate_step_terms(const ProblemView& pv, const AircraftTa
   sums.a += departure_bearing_score(s.x_m, s.y_m, t.desired_bearing_rad);
   sums.b += departure_altitude_score(s.z_m, t.initial.z_m, t.target_alt_m, j, t.climb_reach_m,
                                      t.descent_reach_m);
-  sums.c += speed_score(s.tas_mps, t.target_tas_mps, m.scales.speed_mps);
+  const EnvelopeLimits& e = m.envelope;
+  sums.c += speed_score(s.tas_mps,
+                        reachable_target_tas_mps(t.target_tas_mps, e.low_altitude_speed_limit,
+                                                 e.low_altitude_tas_max_mps, e.low_altitude_ceiling_m, s.z_m),
+                        m.scales.speed_mps);
   // Once it has left, it stays left for the progress term (exit_distance_m < 0).
   if (m.departure_weights.progress > 0.0f && !(sums.last_distance_m < 0.0f)) {
     sums.last_distance_m = exit_distance_m(s.x_m, s.y_m, t.desired_bearing_rad, m.tma_radius_m);

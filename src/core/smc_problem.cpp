@@ -8,6 +8,7 @@
 #include "dynamics.hpp"
 #include "flow_field.hpp"
 #include "fuel_flow.hpp"
+#include "path_stretch.hpp"
 #include "thrust.hpp"
 
 namespace tma {
@@ -78,7 +79,13 @@ void prepare_tasks(SmcProblem& problem) {
     }
     if (t.role == Role::Arrival && m.profile.enabled) {
       t.profile = approach_profile_for(p, m, t.initial);
-      t.start_distance_m = flow_sample_at(problem.arrival_runway, m.flow, t.initial.x_m, t.initial.y_m).distance_m;
+      const RunwayFrame& rwy = problem.arrival_runway;
+      t.join_extension_m = join_extension_m(to_runway_frame(rwy, t.initial.x_m, t.initial.y_m),
+                                            to_runway_heading(rwy, t.initial.chi_rad), t.initial.z_m,
+                                            t.initial.tas_mps, t.profile, m.flow,
+                                            join_limit_m(rwy, m.tma_radius_m, m.flow.turn_radius_m));
+      t.start_distance_m =
+          flow_sample_at(rwy, task_flow_field(m.flow, t), t.initial.x_m, t.initial.y_m).distance_m;
       // Far below its profile (a missed approach, a long wait for traffic), an arrival may
       // climb back: without it, one that went round low could never rejoin the profile and
       // was pressed into the floor by traffic (mixed scenario, 3 seeds of 10).

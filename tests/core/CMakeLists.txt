@@ -10,6 +10,7 @@ tma_add_test(test_core
     test_flight_quality.cpp
     test_fuel_estimates.cpp
     test_intercept_field.cpp
+    test_path_stretch.cpp
     test_approach_profile.cpp
     test_infeasible.cpp
     test_optimiser.cpp

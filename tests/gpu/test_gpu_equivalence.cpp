@@ -93,6 +93,7 @@ ModelSettings flyable_model() {
   m.arrival_weights = ArrivalWeights{0.25f, 0.25f, 0.10f, 0.15f, 0.15f, 0.10f};
   m.departure_weights = DepartureWeights{0.30f, 0.10f, 0.25f, 0.15f, 0.10f, 0.10f};
   m.scales.speed_mps = 25;
+  m.flow.stretch_max_m = 30000;  // fleet() enters its first arrival high: a stretched path
   return m;
 }
 
@@ -132,8 +133,12 @@ SmcProblem fleet(int arrivals, int departures, const WindGridSettings& grid = Wi
       t.previous_control = Control{0.3f, 0.02f * static_cast<real>(i % 5), t.role == Role::Arrival ? -0.03f : 0.05f};
       t.has_previous = i % 4 != 3;  // and one in four without one
     }
+    if (arrivals > 0) p.tasks[0].initial.z_m += 1200.0f;  // above its profile: path_stretch.hpp
   }
   prepare_tasks(p);
+  if (p.model.flow.stretch_max_m > 0.0f && arrivals > 0) {
+    EXPECT_GT(p.tasks[0].join_extension_m, 0.0f) << "the high arrival's path is not stretched: nothing tested";
+  }
   return p;
 }
 

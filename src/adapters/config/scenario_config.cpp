@@ -64,6 +64,9 @@ ScenarioConfig load_scenario_config(const std::string& path, const ModelSettings
       s.initial = read_initial_state(a.child("initial"), s.role == Role::Arrival ? arrival_mass_kg(p) : p.mtow_kg);
     } else if (s.role == Role::Arrival) {
       s.initial = arrival_entry_state(c.airport, model, p, static_cast<real>(a.required_number("entry_bearing_deg", 0, 360)));
+      // An entry above (or below) the profile, as recorded arrivals often are: the guidance
+      // must then stretch the path (flow_field: stretch_max_m).
+      if (a.has("entry_altitude_m")) s.initial.z_m = static_cast<real>(a.required_number("entry_altitude_m", 300, 12000));
     } else {
       s.initial = departure_entry_state(c.airport, p);
     }

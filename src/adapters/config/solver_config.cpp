@@ -107,6 +107,10 @@ void read_flow_field(ConfigNode n, FlowFieldSettings& f) {
   read_deg(n, "capture_max_deg", f.capture_max_rad, 5, 45);
   read_real(n, "join_distance_m", f.join_distance_m, 2000, 60000);
   read_real(n, "turn_radius_m", f.turn_radius_m, 500, 20000);
+  read_real(n, "stretch_max_m", f.stretch_max_m, 0, 100000);
+  read_real(n, "stretch_step_m", f.stretch_step_m, 100, 10000);
+  read_real(n, "stretch_tolerance_m", f.stretch_tolerance_m, 0, 3000);
+  read_real(n, "corridor_halfwidth_m", f.corridor_halfwidth_m, 100, 5000);
   n.finish();
 }
 
