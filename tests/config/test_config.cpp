@@ -90,6 +90,33 @@ TEST_F(ConfigTest, AirportRunwayInUseMustExist) {
   EXPECT_NE(msg.find("09"), std::string::npos) << msg;
 }
 
+TEST_F(ConfigTest, PathStretchSettingsLoadAndOutOfRangeOnesAreNamed) {
+  const SolverConfig c = load_solver_config(
+      write("s.yaml", "model: {flow_field: {kind: intercept, stretch_max_m: 25000, stretch_tolerance_m: 150}}\n"));
+  EXPECT_EQ(c.model.flow.stretch_max_m, 25000.0f);
+  EXPECT_EQ(c.model.flow.stretch_tolerance_m, 150.0f);
+  const std::string msg =
+      error_of([&] { load_solver_config(write("t.yaml", "model: {flow_field: {stretch_step_m: 10}}\n")); });
+  EXPECT_NE(msg.find("model.flow_field.stretch_step_m"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("[100, 10000]"), std::string::npos) << msg;
+}
+
+TEST_F(ConfigTest, AnArrivalsEntryAltitudeOverridesItsProfileHeight) {
+  write("ap.yaml", "name: X\nrunways:\n  - {name: '27', threshold_x_m: 0, threshold_y_m: 0, landing_heading_deg: 270}\n");
+  auto resolve = [](const std::string&) { return 0; };
+  const PerformanceParams a320 = a320_performance();
+  auto lookup = [&](int) -> const PerformanceParams& { return a320; };
+  const std::string path = write("hi.yaml",
+                                 "name: s\nairport: ap.yaml\naircraft:\n"
+                                 "  - {id: A, role: arrival, entry_bearing_deg: 90, entry_altitude_m: 3200}\n");
+  EXPECT_EQ(load_scenario_config(path, ModelSettings{}, resolve, lookup).scenario.aircraft.at(0).initial.z_m, 3200.0f);
+  const std::string bad = write("lo.yaml",
+                                "name: s\nairport: ap.yaml\naircraft:\n"
+                                "  - {id: A, role: arrival, entry_bearing_deg: 90, entry_altitude_m: 50}\n");
+  const std::string msg = error_of([&] { load_scenario_config(bad, ModelSettings{}, resolve, lookup); });
+  EXPECT_NE(msg.find("aircraft[0].entry_altitude_m"), std::string::npos) << msg;
+}
+
 TEST_F(ConfigTest, ScenarioAircraftErrorsNameTheListEntry) {
   write("ap.yaml", "name: X\nrunways:\n  - {name: '27', threshold_x_m: 0, threshold_y_m: 0, landing_heading_deg: 270}\n");
   const std::string path = write("sc.yaml",
