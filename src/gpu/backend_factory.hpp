@@ -5,17 +5,10 @@
 #include <memory>
 #include <string>
 
+#include "core/backend_request.hpp"
 #include "core/rollout_backend.hpp"
 
 namespace tma {
-
-struct BackendRequest {
-  std::string kind = "auto";  ///< auto | cpu | cuda
-  int cuda_device = 0;
-  int cuda_block_size = 128;
-  bool cuda_xorwow = false;  ///< rollout disturbances from cuRAND XORWOW instead of Philox
-  int cpu_threads = 0;
-};
 
 struct BackendChoice {
   std::unique_ptr<RolloutBackend> backend;  ///< null when the request cannot be met

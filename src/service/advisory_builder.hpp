@@ -40,7 +40,6 @@ class AdvisoryBuilder {
   AircraftState dead_reckoned(const Track& t, double gap_s, std::uint32_t update,
                               const std::optional<std::vector<Control>>& flown = std::nullopt) const;
 
-  const ModelSettings& model() const { return model_; }
 
  private:
   dds::AdvisoryMessage common(const Track& t, std::uint32_t update) const;

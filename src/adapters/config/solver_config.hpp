@@ -5,9 +5,9 @@
 #include <string>
 
 #include "config_node.hpp"
+#include "core/backend_request.hpp"
 #include "core/model_settings.hpp"
 #include "core/smc_settings.hpp"
-#include "gpu/backend_factory.hpp"
 
 namespace tma::config {
 
