@@ -70,9 +70,13 @@ inline real join_extension_m(RunwayPoint p, real chi_runway_rad, real z_m, real 
   const real excess_v2 = tas_mps * tas_mps - profile.entry_tas_mps * profile.entry_tas_mps;
   const real energy_z_m = z_m + (excess_v2 > 0.0f ? excess_v2 / (2.0f * 9.80665f) : 0.0f);
   const real needed_m = profile_distance_at_height_m(profile, energy_z_m - f.stretch_tolerance_m);
+  // From the nominal join point, whatever extension `f` carries now (the reference flight
+  // passes its own back in: measured against that, the longest path gained nothing over
+  // itself and the stretch flipped between it and 0 every other time).
   FlowFieldSettings moved = f;
   moved.extension_m = 0.0f;
-  if (flow_sample(p, moved).distance_m >= needed_m) return 0.0f;
+  const real nominal_m = flow_sample(p, moved).distance_m;
+  if (nominal_m >= needed_m) return 0.0f;
   const real most_m = std::fmin(f.stretch_max_m, limit_m - f.join_distance_m);
   real best_m = 0.0f;
   real best_distance_m = 0.0f;
@@ -87,7 +91,7 @@ inline real join_extension_m(RunwayPoint p, real chi_runway_rad, real z_m, real 
   }
   // Not long enough anywhere inside the limit: the longest there is, where it is longer at
   // all (an aircraft beyond the farthest join point, near the axis, gains nothing).
-  return best_distance_m > flow_sample(p, f).distance_m + f.stretch_step_m ? best_m : 0.0f;
+  return best_distance_m > nominal_m + f.stretch_step_m ? best_m : 0.0f;
 }
 
 }  // namespace tma

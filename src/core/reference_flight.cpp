@@ -45,10 +45,6 @@ ReferenceFlight arrival_reference(const PerformanceParams& perf, const ModelSett
                                   const RunwayFrame& runway, const AircraftState& entry) {
   ModelSettings m = model;
   m.flow.kind = FlowKind::Intercept;  // the shortest flyable path, whatever the profile flies
-  // Turns it can fly at 25 deg of bank at its entry speed, with 20 % to spare for the
-  // following of the turn: a tighter final turn than that is overshot and looped.
-  const real r_turn = 1.2f * entry.tas_mps * entry.tas_mps / (9.80665f * std::tan(kBankMaxRad));
-  m.flow.turn_radius_m = std::max(m.flow.turn_radius_m, r_turn);
   // The idle descent itself, whatever share of it the planner's profile descends at
   // (ReferenceProfileSettings::descent_fraction): from an entry below it, level until the
   // idle path comes down to it, then idle. The yardstick stays the fuel-optimal descent.
@@ -57,6 +53,14 @@ ReferenceFlight arrival_reference(const PerformanceParams& perf, const ModelSett
   ReferenceFlight r;
   AircraftState s = entry;
   const ApproachProfile p = approach_profile_for(perf, m, s);  // the type's: once
+  // Turns it can fly at 25 deg of bank at the speed it will turn at (its entry speed, or the
+  // profile's if it enters faster: it slows to it long before its final turn), with 20 % to
+  // spare for the following of the turn: a tighter final turn than that is overshot and
+  // looped. At a recorded entry's 200 m/s the radius was 10.7 km, and the join point could
+  // move out only 12 km in a 50 km TMA: too little to lose 5 km of height (SFO, 835 deg).
+  const real v_turn = std::min(entry.tas_mps, std::max(p.entry_tas_mps, m.envelope.low_altitude_tas_max_mps));
+  const real r_turn = 1.2f * v_turn * v_turn / (9.80665f * std::tan(kBankMaxRad));
+  m.flow.turn_radius_m = std::max(m.flow.turn_radius_m, r_turn);
   const real join_limit = join_limit_m(runway, m.tma_radius_m, m.flow.turn_radius_m);
   for (int k = 0; k < kMaxSteps; ++k) {
     // The stretch, worked out afresh every 10 s as the planner's is every update.

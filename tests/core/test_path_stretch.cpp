@@ -71,6 +71,20 @@ TEST(PathStretch, AHighArrivalGetsTheShortestStretchThatLosesTheHeight) {
   }
 }
 
+TEST(PathStretch, TheAnswerDoesNotDependOnTheExtensionTheSettingsCarry) {
+  // The reference flight hands its settings back with the extension it flew: the answer
+  // must be the same (it flipped between the longest stretch and 0 every other time).
+  const FlowFieldSettings f = stretching();
+  for (real z : {2500.0f, 9000.0f}) {  // one a stretch can satisfy, one it cannot
+    const RunwayPoint behind{-20000.0f, -15000.0f};
+    const real e = join_extension_m(behind, kOutboundRad, z, 128.6f, profile(), f, kLimitM);
+    ASSERT_GT(e, 0.0f) << z;
+    FlowFieldSettings carried = f;
+    carried.extension_m = e;
+    EXPECT_EQ(join_extension_m(behind, kOutboundRad, z, 128.6f, profile(), carried, kLimitM), e) << z;
+  }
+}
+
 TEST(PathStretch, ExcessSpeedCountsAsHeight) {
   const FlowFieldSettings f = stretching();
   const RunwayPoint beside{0.0f, 8000.0f};
