@@ -48,6 +48,12 @@ model:
     # 46 (Gatwick). No smoothness weight: taken from bearing and speed, the head-on pair
     # turned away round the airport (the rate limits above smooth them).
     departure: {bearing: 0.3, fuel: 0.1, altitude: 0.25, speed: 0.2, progress: 0.15}
+  # Departures: fuel turned into height and speed towards the targets counts at what it is
+  # worth, not as burnt (src/core/costs/departure_energy.hpp): with SPEC E3 alone a
+  # full-thrust climb scored below level flight and departures flew level (the report's
+  # single departures left its TMA at 870-1,490 m; with it 2,090-2,900 m, fuel 1.0-1.07x
+  # their full-thrust references).
+  departure_fuel: {net_of_energy: true}
   # A speed error of 25 m/s scores 0 (SPEC E8's 50 let arrivals keep 250 kt too long and
   # meet the gate too fast).
   scales: {speed_mps: 25}

@@ -45,6 +45,10 @@ model:
     # 46 (Gatwick). No smoothness weight: taken from bearing and speed, the head-on pair
     # turned away round the airport (the rate limits above smooth them).
     departure: {bearing: 0.3, fuel: 0.1, altitude: 0.25, speed: 0.2, progress: 0.15}
+  # Departures: not yet the fuel term net of energy (departure_fuel: {net_of_energy: true},
+  # on in cpu.yaml, shadow.yaml and report_flyable.yaml): with it these departures climb
+  # (tests/closed_loop), but the mixed scenario lost separation on 1 seed of 10 (two
+  # arrivals at ARR07's entry, both without a feasible plan), where without it none did.
   # A speed error of 25 m/s scores 0 (SPEC E8's 50 let arrivals keep 250 kt too long and
   # meet the gate too fast).
   scales: {speed_mps: 25}

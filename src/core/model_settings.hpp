@@ -115,6 +115,19 @@ struct ReferenceProfileSettings {
   real descent_fraction = 1.0f;
 };
 
+/// The departure fuel term (J^D_2).
+struct DepartureFuelSettings {
+  /// false: SPEC E3, the fuel burnt over the horizon. true: the fuel burnt less what the
+  /// energy gained towards the targets (height to the target altitude, speed to the target
+  /// speed) is worth at full thrust (costs/departure_energy.hpp). With SPEC E3 a climb at full
+  /// thrust scored about 0.7 of the fuel weight below level flight at part thrust, more than
+  /// the altitude term gave for the height, so departures flew level: the report's 12
+  /// single departures left its 30 km TMA at 870-1,490 m (23-52 % of the height their
+  /// full-thrust references gained), re-flown SFO ones 3-5 km lower than recorded. Fuel turned into height is not lost: it is fuel the climb would burn
+  /// later (a cost-to-go).
+  bool net_of_energy = false;
+};
+
 /// Control changes between consecutive steps at which the smoothness term reaches 0.
 struct SmoothnessScales {
   real throttle = 0.2f;
@@ -181,6 +194,7 @@ struct ModelSettings {
   ArrivalWeights arrival_weights;
   ApproachSpeedProfile approach_speed;
   ReferenceProfileSettings profile;
+  DepartureFuelSettings departure_fuel;
   SmoothnessScales smoothness;
   CostScales scales;
 };

@@ -32,6 +32,9 @@ struct TermSums {
   /// departures to the exit point, negative once the plan has left the TMA.
   real last_distance_m = 0;
   real burn_kg = 0;
+  /// Departures with the fuel term net of energy (costs/departure_energy.hpp): the capped
+  /// energy height after the last predicted step flown (0: none yet).
+  real end_energy_m = 0;
 };
 
 /// J^D_T = sum alpha_j J^D_j, with the per-step terms averaged over the H predicted steps

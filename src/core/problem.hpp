@@ -36,6 +36,11 @@ struct AircraftTask {
   /// Arrivals: how far this update moves the guidance's join point out (path_stretch.hpp;
   /// 0: not at all).
   real join_extension_m = 0;
+  /// Departures with the fuel term net of energy (costs/departure_energy.hpp): the fuel one
+  /// metre of energy height is worth at full thrust now, m g FF(T_max) / (T_max v), and the
+  /// capped energy height at the start of the horizon.
+  real fuel_per_energy_kg_per_m = 0;
+  real start_energy_m = 0;
 };
 
 /// The guidance an arrival follows this update: the configured field, its join point moved

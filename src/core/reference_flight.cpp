@@ -71,6 +71,7 @@ ReferenceFlight arrival_reference(const PerformanceParams& perf, const ModelSett
     const FlowSample flow = flow_sample_at(runway, m.flow, s.x_m, s.y_m);
     if (in_landing_envelope(m.landing, runway, flow, s)) {
       r.reached = true;
+      r.end_height_m = s.z_m;
       return r;
     }
     const AeroConfig cfg = aero_config_for(m.approach, Role::Arrival, runway, s);
@@ -108,6 +109,7 @@ ReferenceFlight departure_reference(const PerformanceParams& perf, const ModelSe
   for (int k = 0; k < kMaxSteps; ++k) {
     if (s.x_m * s.x_m + s.y_m * s.y_m >= model.tma_radius_m * model.tma_radius_m) {
       r.reached = true;
+      r.end_height_m = s.z_m;
       return r;
     }
     real v_target = target_tas_mps;

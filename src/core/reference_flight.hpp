@@ -24,6 +24,7 @@ struct ReferenceFlight {
   double time_s = 0;
   double fuel_kg = 0;
   double turn_deg = 0;   ///< total |heading change|
+  double end_height_m = 0;  ///< where it landed or left the TMA
 };
 
 ReferenceFlight arrival_reference(const PerformanceParams& perf, const ModelSettings& model,

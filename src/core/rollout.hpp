@@ -12,6 +12,7 @@
 #include "costs/arrival_heading.hpp"
 #include "costs/departure_altitude.hpp"
 #include "costs/departure_bearing.hpp"
+#include "costs/departure_energy.hpp"
 #include "costs/departure_progress.hpp"
 #include "costs/descent_angle.hpp"
 #include "costs/fuel.hpp"
@@ -185,6 +186,9 @@ TMA_HD inline bool accumulate_step_terms(const ProblemView& pv, const AircraftTa
                         reachable_target_tas_mps(t.target_tas_mps, e.low_altitude_speed_limit,
                                                  e.low_altitude_tas_max_mps, e.low_altitude_ceiling_m, s.z_m),
                         m.scales.speed_mps);
+  if (m.departure_fuel.net_of_energy) {
+    sums.end_energy_m = capped_energy_height_m(s.z_m, s.tas_mps, t.target_alt_m, t.target_tas_mps);
+  }
   // Once it has left, it stays left for the progress term (exit_distance_m < 0).
   if (m.departure_weights.progress > 0.0f && !(sums.last_distance_m < 0.0f)) {
     sums.last_distance_m = exit_distance_m(s.x_m, s.y_m, t.desired_bearing_rad, m.tma_radius_m);
@@ -240,9 +244,13 @@ TMA_HD inline void rollout_aircraft_step(const ProblemView& pv, int i, int k, co
 /// J_T of aircraft i from its sums over the horizon (SPEC E2, E3).
 TMA_HD inline CostBreakdown rollout_aircraft_costs(const ProblemView& pv, int i, const TermSums& sums) {
   const AircraftTask& t = pv.tasks[i];
-  const real fuel_term = fuel_score(sums.burn_kg, t.fuel_max_kg);
   const real horizon_s = static_cast<real>(pv.model.horizon) * pv.model.dt_s;
   if (t.role != Role::Arrival) {
+    const real burn_kg = pv.model.departure_fuel.net_of_energy
+                             ? net_of_energy_burn_kg(sums.burn_kg, t.start_energy_m, sums.end_energy_m,
+                                                     t.fuel_per_energy_kg_per_m)
+                             : sums.burn_kg;
+    const real fuel_term = fuel_score(burn_kg, t.fuel_max_kg);
     const real progress = pv.model.departure_weights.progress > 0.0f
                               ? exit_progress_score(t.start_distance_m, sums.last_distance_m, t.target_tas_mps,
                                                     horizon_s)
@@ -252,7 +260,8 @@ TMA_HD inline CostBreakdown rollout_aircraft_costs(const ProblemView& pv, int i,
   const real progress = pv.model.arrival_weights.progress > 0.0f
                             ? progress_score(t.profile, t.start_distance_m, sums.last_distance_m, horizon_s)
                             : 0.0f;
-  return arrival_objective(pv.model.arrival_weights, sums, pv.model.horizon, fuel_term, progress);
+  return arrival_objective(pv.model.arrival_weights, sums, pv.model.horizon, fuel_score(sums.burn_kg, t.fuel_max_kg),
+                           progress);
 }
 
 /// The wind-free track of aircraft i under `controls` (trig as for rollout_aircraft_step):

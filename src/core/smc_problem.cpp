@@ -4,6 +4,7 @@
 
 #include "control_trig.hpp"
 #include "costs/approach_profile.hpp"
+#include "costs/departure_energy.hpp"
 #include "costs/departure_progress.hpp"
 #include "dynamics.hpp"
 #include "flow_field.hpp"
@@ -74,6 +75,14 @@ void prepare_tasks(SmcProblem& problem) {
     const real v_max = m.envelope.tas_max_mps;
     t.climb_reach_m = m.dt_s * v_max * std::sin(m.envelope.climb_max_rad);
     t.descent_reach_m = m.dt_s * v_max * std::sin(-m.envelope.climb_min_rad);
+    if (t.role == Role::Departure && m.departure_fuel.net_of_energy) {
+      // What a metre of energy height costs at full thrust, drag aside (departure_energy.hpp).
+      const real v = std::fmax(t.initial.tas_mps, 1.0f);
+      t.fuel_per_energy_kg_per_m = lim.max_n > 1.0f ? t.initial.mass_kg * 9.80665f * fuel_flow_kgps(p, lim.max_n) /
+                                                          (lim.max_n * v)
+                                                    : 0.0f;
+      t.start_energy_m = capped_energy_height_m(t.initial.z_m, t.initial.tas_mps, t.target_alt_m, t.target_tas_mps);
+    }
     if (t.role == Role::Departure) {
       t.start_distance_m = exit_distance_m(t.initial.x_m, t.initial.y_m, t.desired_bearing_rad, m.tma_radius_m);
     }

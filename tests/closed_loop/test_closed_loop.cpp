@@ -7,8 +7,11 @@
 
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <ostream>
 #include <string>
+
+#include <yaml-cpp/yaml.h>
 
 #include "core/flight_quality.hpp"
 #include "sim_run.hpp"
@@ -104,6 +107,38 @@ TEST(ClosedLoop, HighArrivalsLoseTheHeightOnAStretchedPathNotInLoops) {
     EXPECT_LT(q.total_turn_deg, a.reference.turn_deg + 180.0) << a.id;
     EXPECT_LE(a.time_in_tma_s, 1.25 * a.reference.time_s) << a.id;
     EXPECT_LE(a.fuel_kg, 1.25 * a.reference.fuel_kg) << a.id;
+  }
+}
+
+// The report's 12 single departures with the fuel term net of energy (costs/
+// departure_energy.hpp; test.yaml otherwise): each climbs at least 70 % of the height its
+// full-thrust reference gains before it leaves the TMA, on at most 1.15 times the
+// reference's fuel. With SPEC E3's fuel term alone they flew level and left at 870-1,490 m,
+// 23-52 % of it (measured).
+TEST(ClosedLoop, DeparturesClimbWithTheFuelTermNetOfEnergy) {
+  YAML::Node solver = YAML::LoadFile(config_path("solver/test.yaml"));
+  solver["model"]["departure_fuel"]["net_of_energy"] = true;
+  const std::string path = ::testing::TempDir() + "net_of_energy.yaml";
+  {
+    std::ofstream f(path);
+    f << solver;
+  }
+  SimOptions o;
+  o.scenario_path = config_path("scenarios/report_departures.yaml");
+  o.solver_path = path;
+  o.threads = 2;
+  o.write_files = false;
+  const SimResult r = simulate(o, nullptr);
+  ASSERT_EQ(r.aircraft.size(), 12u);
+  for (const AircraftResult& a : r.aircraft) {
+    ASSERT_EQ(a.outcome, Outcome::Exited) << a.id << " " << a.failure;
+    ASSERT_TRUE(a.reference.reached) << a.id;
+    const std::vector<TrajectoryRow> rows = rows_of(r.trajectory, a.id);
+    ASSERT_FALSE(rows.empty()) << a.id;
+    const double start_m = rows.front().state.z_m, exit_m = rows.back().state.z_m;
+    EXPECT_GE(exit_m - start_m, 0.7 * (a.reference.end_height_m - start_m)) << a.id << " left at " << exit_m << " m";
+    EXPECT_LE(a.fuel_kg, 1.15 * a.reference.fuel_kg) << a.id;
+    EXPECT_LE(a.final_bearing_error_deg, 25.0) << a.id;
   }
 }
 

@@ -94,6 +94,7 @@ ModelSettings flyable_model() {
   m.departure_weights = DepartureWeights{0.30f, 0.10f, 0.25f, 0.15f, 0.10f, 0.10f};
   m.scales.speed_mps = 25;
   m.flow.stretch_max_m = 30000;  // fleet() enters its first arrival high: a stretched path
+  m.departure_fuel.net_of_energy = true;
   return m;
 }
 

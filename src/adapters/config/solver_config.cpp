@@ -124,6 +124,11 @@ void read_profile(ConfigNode n, ReferenceProfileSettings& p) {
   n.finish();
 }
 
+void read_departure_fuel(ConfigNode n, DepartureFuelSettings& d) {
+  d.net_of_energy = n.boolean("net_of_energy", d.net_of_energy);
+  n.finish();
+}
+
 void read_smoothness(ConfigNode n, SmoothnessScales& s) {
   read_real(n, "throttle", s.throttle, 0.01, 1);
   read_deg(n, "bank_deg", s.bank_rad, 0.1, 50);
@@ -190,6 +195,7 @@ SolverConfig read_solver_config(ConfigNode& node) {
   read_approach_speed(model.child("approach_speed"), c.model.approach_speed);
   read_scales(model.child("scales"), c.model.scales);
   read_profile(model.child("reference_profile"), c.model.profile);
+  read_departure_fuel(model.child("departure_fuel"), c.model.departure_fuel);
   read_smoothness(model.child("smoothness_scales"), c.model.smoothness);
   model.finish();
   if (c.model.flow.kind == FlowKind::Intercept && c.model.flow.join_distance_m <= c.model.landing.radius_m) {

@@ -56,7 +56,7 @@ void write_results_json(const std::string& path, const RunInfo& info, const SimR
     const FlightQuality q = flight_quality(a.role, rows_of(r.trajectory, a.id));
     if (a.reference.reached) {
       o["reference"] = {{"time_s", a.reference.time_s}, {"fuel_kg", a.reference.fuel_kg},
-                        {"turn_deg", a.reference.turn_deg}};
+                        {"turn_deg", a.reference.turn_deg}, {"end_height_m", a.reference.end_height_m}};
       o["time_ratio"] = a.time_in_tma_s / a.reference.time_s;
       o["fuel_ratio"] = a.fuel_kg / a.reference.fuel_kg;
     } else {

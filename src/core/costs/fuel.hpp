@@ -2,6 +2,7 @@
 /// @file fuel.hpp
 /// @brief J^D_2 and J^A_3: fuel over the horizon, J = 1 - burn / F_max with
 /// F_max = H dt FF(T_max) at the current state (SPEC E3, which fixes the report's sign).
+#include "../constants.hpp"
 #include "../hd.hpp"
 
 namespace tma {
