@@ -9,6 +9,8 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev libgeographiclib-dev zlib1g-dev libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools openjdk-17-jre-headless cpp gcc
+  libcpp-httplib-dev  # tma-display's HTTP server
+  chromium            # tma-display's browser test (headless; driven by playwright-core)
 )
 
 missing=()
@@ -18,12 +20,25 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#PACKAGES[@]} packages present"
-  exit 0
+else
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  echo "install-deps: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-export DEBIAN_FRONTEND=noninteractive
-echo "install-deps: installing ${missing[*]}"
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The browser test's npm package (playwright-core, pinned by its package-lock.json; it
+# drives the Debian chromium above and downloads no browser). Skipped without npm: the
+# test then skips and says why.
+browser_test="tests/display/browser"
+cd "$(dirname "$0")/.."
+if command -v npm > /dev/null; then
+  if [ ! -d "$browser_test/node_modules/playwright-core" ] || [ "$browser_test/package-lock.json" -nt "$browser_test/node_modules" ]; then
+    echo "install-deps: npm ci in $browser_test"
+    (cd "$browser_test" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --silent)
+  fi
+else
+  echo "install-deps: npm not found: the browser test of tma-display will skip (install Node.js 18+ and npm)"
+fi

@@ -1,0 +1,67 @@
+#pragma once
+/// @file live_book.hpp
+/// @brief What the live display knows, kept from the DDS readers' threads: each aircraft's
+/// latest state (and the one before, for its ground speed), its latest advisory, and the
+/// service's status. The readers' handlers only copy in (STYLE 8); the feed's own thread
+/// turns the book into a frame.
+#include <chrono>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "adapters/display/display_frame.hpp"
+#include "adapters/dds/messages.hpp"
+#include "core/model_settings.hpp"
+
+namespace tma::display {
+
+class LiveBook {
+ public:
+  using Clock = std::chrono::steady_clock;
+  /// `forget_after`: an aircraft with no state this long (wall) leaves the picture (a
+  /// source that died without disposing of it); `horizon_steps`, `step_s`: dead reckoning
+  /// of aircraft without an advisory.
+  LiveBook(SeparationMinima minima, Clock::duration forget_after, int horizon_steps, double step_s);
+
+  void on_state(dds::StateMessage&& s, Clock::time_point now);
+  void on_state_disposed(const std::string& id);
+  void on_advisory(dds::AdvisoryMessage&& a);
+  void on_advisory_disposed(const std::string& id);
+  void on_status(dds::StatusMessage&& s);
+
+  /// True when a status came since the last frame() (the service finished an update).
+  bool status_pending() const;
+  /// True when a state came since the last frame().
+  bool states_changed() const;
+  /// The picture now; takes the pending status (if any) into the frame.
+  DisplayFrame frame(Clock::time_point now);
+
+ private:
+  struct Tracked {
+    dds::StateMessage last;
+    std::optional<dds::StateMessage> before;
+    Clock::time_point received;
+  };
+  DisplayAircraft aircraft_view(const Tracked& t) const;
+
+  mutable std::mutex mutex_;
+  SeparationMinima minima_;
+  Clock::duration forget_after_;
+  int horizon_steps_;
+  double step_s_;
+  std::map<std::string, Tracked> tracks_;
+  std::map<std::string, dds::AdvisoryMessage> advisories_;
+  std::optional<dds::StatusMessage> pending_status_;
+  bool states_changed_ = false;
+  std::uint32_t updates_seen_ = 0;
+  std::uint32_t deadlines_met_ = 0;
+  std::uint32_t last_update_ = 0;
+};
+
+/// Advisory → the display's advice (controller terms as the service set them).
+Advice advice_of(const dds::AdvisoryMessage& a);
+/// Status → the display's status (rejected samples by reason, only those counted).
+DisplayStatus status_of(const dds::StatusMessage& s);
+
+} // namespace tma::display
