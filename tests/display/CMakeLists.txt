@@ -4,3 +4,16 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 tma_add_test(test_display_frames SOURCES test_display_frames.cpp LIBS tma_adapters_display)
 tma_add_test(test_display_server SOURCES test_display_server.cpp LIBS tma_adapters_display PkgConfig::HTTPLIB)
+
+# The browser test needs the tool (built with DDS) and runs node; ctest -L browser picks it.
+if(TARGET tma-display)
+  add_executable(test_display_browser test_display_browser.cpp)
+  target_compile_options(test_display_browser PRIVATE ${TMA_WARNINGS})
+  target_compile_definitions(test_display_browser PRIVATE
+    TMA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    TMA_DISPLAY_BIN="$<TARGET_FILE:tma-display>"
+    TMA_BROWSER_OUT="${CMAKE_CURRENT_BINARY_DIR}/browser")
+  target_link_libraries(test_display_browser PRIVATE GTest::gtest GTest::gtest_main)
+  add_dependencies(test_display_browser tma-display)
+  gtest_discover_tests(test_display_browser DISCOVERY_TIMEOUT 60 PROPERTIES LABELS browser TIMEOUT 120)
+endif()

@@ -1,0 +1,59 @@
+// The page in a real browser: Debian's headless Chromium, driven by playwright-core
+// (tests/display/browser/check_display.mjs), against tma-display playing back the small
+// committed runs in tests/display/data (tma-sim, test solver profile). Skips, saying why,
+// only when node, chromium or the npm package is missing (scripts/install-deps.sh installs
+// all three... node itself comes with the machine).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace {
+
+const std::string kSource = TMA_SOURCE_DIR;
+const std::string kScript = kSource + "/tests/display/browser/check_display.mjs";
+
+std::string chromium_path() {
+  const char* env = std::getenv("TMA_CHROMIUM");
+  return env && *env ? env : "/usr/bin/chromium";
+}
+
+/// Empty when the browser test can run; otherwise why not.
+std::string missing_tool() {
+  if (std::system("command -v node > /dev/null 2>&1") != 0) return "node is not on PATH (Node.js 18+ runs the browser test)";
+  if (!std::filesystem::exists(chromium_path())) {
+    return chromium_path() + " not found (Debian package chromium, or set TMA_CHROMIUM)";
+  }
+  if (!std::filesystem::exists(kSource + "/tests/display/browser/node_modules/playwright-core")) {
+    return "playwright-core is not installed (scripts/install-deps.sh runs npm ci in tests/display/browser)";
+  }
+  return "";
+}
+
+/// Runs the script on one committed run; its output goes to the test's log.
+int check(const std::string& run, const std::string& scenario, const std::string& out, const std::string& extra) {
+  const std::string cmd = "node '" + kScript + "' --display '" + std::string(TMA_DISPLAY_BIN) + "' --run '" + kSource +
+                          "/tests/display/data/" + run + "' --scenario '" + kSource + "/config/scenarios/" + scenario +
+                          "' --solver '" + kSource + "/config/solver/test.yaml' --chromium '" + chromium_path() +
+                          "' --out '" + std::string(TMA_BROWSER_OUT) + "/" + out + "' " + extra + " 2>&1";
+  std::cout << cmd << std::endl;
+  return std::system(cmd.c_str());
+}
+
+TEST(DisplayBrowser, HeadOnPairDrawsAConflictLine) {
+  const std::string why = missing_tool();
+  if (!why.empty()) GTEST_SKIP() << "browser test skipped: " << why;
+  // 10 s steps at 20x: 0.5 s an update; the pair is in conflict from the first updates.
+  EXPECT_EQ(check("head_on", "head_on.yaml", "head_on", "--rate 20 --watch-s 6 --min-updates 8 --expect-conflict WEST,EAST"),
+            0);
+}
+
+TEST(DisplayBrowser, MixedScenarioAircraftAndStatusFollowTheRun) {
+  const std::string why = missing_tool();
+  if (!why.empty()) GTEST_SKIP() << "browser test skipped: " << why;
+  // 133 steps at 100x: 0.1 s an update, aircraft joining and leaving; 10 s watched.
+  EXPECT_EQ(check("mixed", "mixed.yaml", "mixed", "--rate 100 --watch-s 10 --min-updates 40 --shot-min-aircraft 8"), 0);
+}
+
+}  // namespace
