@@ -12,8 +12,10 @@ if(TARGET tma-display)
   target_compile_definitions(test_display_browser PRIVATE
     TMA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     TMA_DISPLAY_BIN="$<TARGET_FILE:tma-display>"
+    TMA_ADVISORD_BIN="$<TARGET_FILE:tma-advisord>"
+    TMA_PLANT_BIN="$<TARGET_FILE:tma-plant>"
     TMA_BROWSER_OUT="${CMAKE_CURRENT_BINARY_DIR}/browser")
   target_link_libraries(test_display_browser PRIVATE GTest::gtest GTest::gtest_main)
-  add_dependencies(test_display_browser tma-display)
+  add_dependencies(test_display_browser tma-display tma-advisord tma-plant)
   gtest_discover_tests(test_display_browser DISCOVERY_TIMEOUT 60 PROPERTIES LABELS browser TIMEOUT 120)
 endif()
