@@ -19,3 +19,9 @@ if(TARGET tma-display)
   add_dependencies(test_display_browser tma-display tma-advisord tma-plant)
   gtest_discover_tests(test_display_browser DISCOVERY_TIMEOUT 60 PROPERTIES LABELS browser TIMEOUT 120)
 endif()
+
+# The live feed's book (tools/tma-display): DDS messages in core terms, no middleware.
+tma_add_test(test_display_live_book
+  SOURCES test_live_book.cpp ${CMAKE_SOURCE_DIR}/tools/tma-display/live_book.cpp
+  LIBS tma_adapters_display)
+target_include_directories(test_display_live_book PRIVATE ${CMAKE_SOURCE_DIR}/tools/tma-display)
