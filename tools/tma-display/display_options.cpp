@@ -17,8 +17,8 @@ std::optional<int> parse_display_options(int argc, char** argv, DisplayOptions& 
   app.add_option("--scenario", o.scenario, "playback: the run's scenario YAML (default: <run>/scenario.yaml)")
       ->check(CLI::ExistingFile);
   app.add_option("--solver", o.solver, "playback: the run's solver profile (default: the scenario's)")->check(CLI::ExistingFile);
-  app.add_option("--rate", o.rate, "playback: K times real time; live: the service's clock rate K")
-      ->check(CLI::Range(0.01, 1000.0))->capture_default_str();
+  app.add_option("--rate", o.rate, "playback: K times real time (default 1); live: the service's clock rate K (default: its file's)")
+      ->check(CLI::Range(0.01, 1000.0));
   app.add_flag("--loop", o.loop, "playback: start again after the last step");
   app.add_option("--service", o.service_file, "live: the service's YAML (airport, solver, DDS domain, topics, QoS)")
       ->check(CLI::ExistingFile)->capture_default_str();

@@ -15,12 +15,13 @@ struct DisplayOptions {
   std::string play_dir;
   std::string scenario;  ///< the run's scenario (geometry); empty: <run>/scenario.yaml if any
   std::string solver;    ///< empty: the scenario's profile
-  double rate = 1.0;     ///< playback: this many times real time; live: the service's clock rate
+  /// Playback: this many times real time (default 1); live: the service's clock rate K
+  /// (default: its file's), which sets how long "two intervals" is on the page.
+  std::optional<double> rate;
   bool loop = false;     ///< playback: start again after the last step
   // Live (no --play).
   std::string service_file;  ///< the service's YAML: airport, solver, topics, QoS, domain
   std::optional<int> domain;  ///< overrides the service file's
-  double gone_after_intervals = 2.0;  ///< no status this long: the page says "service gone"
 
   bool playback() const { return !play_dir.empty(); }
 };

@@ -16,7 +16,7 @@ using namespace std::chrono;
 void run_live(const DisplayOptions& o, EventHub& hub, service::StopSignal& stop) {
   service::ServiceConfig cfg = service::load_service_config(o.service_file);
   if (o.domain) cfg.dds.domain = *o.domain;
-  const double rate = o.rate != 1.0 ? o.rate : cfg.clock.rate;
+  const double rate = o.rate.value_or(cfg.clock.rate);
   const double wall_interval_s = cfg.interval_s() / rate;
 
   SceneInfo info{cfg.name + " (live, DDS domain " + std::to_string(cfg.dds.domain) + ")", "live", cfg.interval_s(), rate};

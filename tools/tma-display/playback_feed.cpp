@@ -30,18 +30,19 @@ PlaybackRun load_playback_run(const DisplayOptions& o) {
 
   PlaybackRun run;
   run.step_s = results.info.dt_s > 0 ? results.info.dt_s : solver.model.dt_s;
-  SceneInfo info{sc.scenario.name + " (playback of " + o.play_dir + ")", "playback", run.step_s, o.rate};
+  SceneInfo info{sc.scenario.name + " (playback of " + o.play_dir + ")", "playback", run.step_s, o.rate.value_or(1.0)};
   run.scene_json = scene_json(sc.airport, solver.model, info).dump();
   for (const DisplayFrame& f : frames) run.frame_json.push_back(frame_json(f).dump());
   spdlog::info("playback: {} steps of {} from {}, {} s a step at {}x", frames.size(), sc.scenario.name, o.play_dir,
-               run.step_s, o.rate);
+               run.step_s, o.rate.value_or(1.0));
   return run;
 }
 
 void play(const PlaybackRun& run, const DisplayOptions& o, EventHub& hub, service::StopSignal& stop) {
   using Clock = std::chrono::steady_clock;
   hub.set_scene(run.scene_json);
-  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(run.step_s / o.rate));
+  const double period_s = run.step_s / o.rate.value_or(1.0);
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s));
   do {
     auto next = Clock::now();
     for (const std::string& f : run.frame_json) {
