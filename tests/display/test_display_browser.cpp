@@ -45,7 +45,9 @@ TEST(DisplayBrowser, HeadOnPairDrawsAConflictLine) {
   const std::string why = missing_tool();
   if (!why.empty()) GTEST_SKIP() << "browser test skipped: " << why;
   // 10 s steps at 20x: 0.5 s an update; the pair is in conflict from the first updates.
-  EXPECT_EQ(check("head_on", "head_on.yaml", "head_on", "--rate 20 --watch-s 6 --min-updates 8 --expect-conflict WEST,EAST"),
+  // Every update drawn is checked here, at the 20x.
+  EXPECT_EQ(check("head_on", "head_on.yaml", "head_on",
+                  "--rate 20 --watch-s 6 --min-updates 8 --all-drawn 1 --expect-conflict WEST,EAST"),
             0);
 }
 

@@ -78,7 +78,7 @@ TEST_F(DisplayServerTest, OversizedRequestsGet4xxAndTheServerKeepsServing) {
   expect_still_serving();
 }
 
-TEST_F(DisplayServerTest, EventStreamSendsTheSceneThenEveryFrame) {
+TEST_F(DisplayServerTest, EventStreamSendsTheSceneTheBacklogThenEveryFrame) {
   hub.set_scene(R"({"type":"scene"})");
   hub.publish("frame", R"({"n":1})");
   std::string got;
@@ -93,7 +93,8 @@ TEST_F(DisplayServerTest, EventStreamSendsTheSceneThenEveryFrame) {
   });
   later.join();
   EXPECT_NE(got.find("event: scene\ndata: {\"type\":\"scene\"}\n\n"), std::string::npos) << got;
-  const auto first = got.find("event: frame\ndata: {\"n\":1}\n\n");
+  // Published before the browser came: backlog, which the page does not count as drawn.
+  const auto first = got.find("event: backlog\ndata: {\"n\":1}\n\n");
   const auto second = got.find("event: frame\ndata: {\"n\":2}\n\n");
   EXPECT_NE(first, std::string::npos) << got;
   EXPECT_NE(second, std::string::npos) << got;

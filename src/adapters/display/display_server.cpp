@@ -84,17 +84,23 @@ void DisplayServer::add_routes() {
     res.set_header("X-Accel-Buffering", "no");
     auto after_seq = std::make_shared<std::uint64_t>(hub_.start_seq());
     auto scene_version = std::make_shared<std::uint64_t>(0);
+    // Frames published before this browser came are sent as "backlog" (its trails fill at
+    // once), so the page can tell them from the updates it is to draw one by one.
+    const std::uint64_t live_from = hub_.published();
     const auto keepalive = std::chrono::milliseconds(settings_.keepalive_ms);
     res.set_chunked_content_provider(
         "text/event-stream",
-        [this, after_seq, scene_version, keepalive](std::size_t, httplib::DataSink& sink) {
+        [this, after_seq, scene_version, keepalive, live_from](std::size_t, httplib::DataSink& sink) {
           const EventBatch batch = hub_.wait(*after_seq, *scene_version, keepalive);
           if (batch.closed) {
             sink.done();
             return false;
           }
           std::string text;
-          for (const Event& e : batch.events) text += sse_text(e);
+          for (const Event& e : batch.events) {
+            const bool backlog = e.name == "frame" && e.seq <= live_from;
+            text += sse_text(backlog ? Event{e.seq, "backlog", e.data} : e);
+          }
           if (text.empty()) text = ": keepalive\n\n";  // a closed browser shows up as a failed write
           return sink.write(text.data(), text.size());
         },

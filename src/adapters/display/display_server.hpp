@@ -1,7 +1,8 @@
 #pragma once
 /// @file display_server.hpp
 /// @brief The display's HTTP side (cpp-httplib): the page's files, embedded in the binary,
-/// at fixed paths, and `/events`, a Server-Sent Events stream of the hub's messages. Any
+/// at fixed paths, and `/events`, a Server-Sent Events stream of the hub's messages (the
+/// frames from before the browser came as "backlog" events, then each new one). Any
 /// other path is 404 (so no path reaches the file system: there is no file system behind
 /// it), any method but GET/HEAD 405, a request line or header over the limits 4xx, a body
 /// 413; the server keeps serving. Loopback unless told otherwise.

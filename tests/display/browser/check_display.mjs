@@ -5,6 +5,8 @@
 //    trajectory at that step;
 //  - the status panel's update number advances, and shows the update drawn;
 //  - with --expect-conflict A,B: a conflict line is drawn between A and B at some update;
+//  - with --all-drawn 1: every update that came after the page connected was drawn (the
+//    page counts them);
 //  - screenshots go to --out.
 // Exit 0 when every check holds; 1 with the reasons otherwise; 2 on a usage or setup error.
 // Run by tests/display/test_display_browser.cpp (ctest label "browser").
@@ -109,6 +111,13 @@ async function main() {
     await page.screenshot({ path: path.join(a.out, "last.png") });
     const counters = await page.evaluate(() => window.tmaDisplay.snapshot());
 
+    // Every update drawn: each frame that came after the page connected was on screen
+    // before the next replaced it (the last may still be waiting for its animation frame).
+    // Asked for at the issue's 20x (2 updates a second); at 100x a screenshot (which holds
+    // the page's rendering) can take longer than an update, so it is reported only.
+    if (a.all_drawn === "1" && counters.framesDrawn < counters.framesReceived - 1) {
+      failures.push(`${counters.framesReceived} updates received, ${counters.framesDrawn} drawn`);
+    }
     const increasing = seen.every((u, i) => i === 0 || u > seen[i - 1]);
     if (!increasing) failures.push(`updates did not advance in order: ${seen.join(" ")}`);
     if (seen.length < Number(a.min_updates)) {

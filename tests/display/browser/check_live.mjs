@@ -2,7 +2,7 @@
 // mixed scenario, a 20x clock) on a test's own DDS domain with tma-display subscribed, and
 // the page in Debian's headless Chromium (playwright-core). Checks:
 //  - every frame that comes with a status draws as many aircraft as the service had active;
-//  - the status panel's update number advances;
+//  - the status panel's update number advances; every update received is drawn;
 //  - the service killed: the page says "service gone" within two update intervals of its
 //    last status; started again: the page shows live data within one interval of the first
 //    status it publishes;
@@ -111,6 +111,9 @@ async function main() {
     await watch(3000);
     await page.screenshot({ path: path.join(a.out, "after_restart.png") });
 
+    const c = await page.evaluate(() => window.tmaDisplay.snapshot());
+    console.log(`check_live: frames received ${c.framesReceived}, drawn ${c.framesDrawn}`);
+    if (c.framesDrawn < c.framesReceived - 1) failures.push(`${c.framesReceived} updates received, ${c.framesDrawn} drawn`);
     const plantCode = await Promise.race([plantDone, sleep(40000).then(() => "timeout")]);
     if (plantCode !== 0) failures.push(`tma-plant ended with ${plantCode} (see plant.log)`);
   } finally {

@@ -224,7 +224,10 @@
       const conflicted = new Set(f.conflicts.flatMap((c) => [c.a, c.b]));
       drawConflicts(byId);
       for (const a of f.aircraft) drawAircraft(a, conflicted.has(a.id));
-      if (state.drawnUpdate !== f.seq) { state.framesDrawn += 1; state.drawnUpdate = f.seq; }
+      if (state.drawnUpdate !== f.seq) {
+        if (!f.backlog) state.framesDrawn += 1;
+        state.drawnUpdate = f.seq;
+      }
     }
     drawScaleBar();
     drawChart();
@@ -328,9 +331,13 @@
     state.dirty = true;
   }
 
-  function onFrame(f) {
-    state.framesReceived += 1;
-    f.seq = state.framesReceived;
+  // `backlog`: a frame from before this page connected, sent at once to fill the trails;
+  // only the others count as updates to draw (framesReceived / framesDrawn).
+  function onFrame(f, backlog) {
+    if (!backlog) state.framesReceived += 1;
+    state.frameSeq = (state.frameSeq || 0) + 1;
+    f.seq = state.frameSeq;
+    f.backlog = !!backlog;
     const present = new Set();
     for (const a of f.aircraft) {
       present.add(a.id);
@@ -362,7 +369,8 @@
       state.connected = false; badge.textContent = "display server unreachable: retrying"; badge.className = "badge bad";
     };
     es.addEventListener("scene", (e) => onScene(JSON.parse(e.data)));
-    es.addEventListener("frame", (e) => onFrame(JSON.parse(e.data)));
+    es.addEventListener("frame", (e) => onFrame(JSON.parse(e.data), false));
+    es.addEventListener("backlog", (e) => onFrame(JSON.parse(e.data), true));
     es.addEventListener("end", () => { state.ended = true; state.dirty = true; });
   }
 
