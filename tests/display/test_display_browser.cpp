@@ -1,8 +1,8 @@
 // The page in a real browser: Debian's headless Chromium, driven by playwright-core
 // (tests/display/browser/check_display.mjs), against tma-display playing back the small
 // committed runs in tests/display/data (tma-sim, test solver profile). Skips, saying why,
-// only when node, chromium or the npm package is missing (scripts/install-deps.sh installs
-// all three... node itself comes with the machine).
+// only when node or chromium is missing; without the npm package (scripts/install-deps.sh
+// runs npm ci) it fails and says so.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -19,17 +19,22 @@ std::string chromium_path() {
   return env && *env ? env : "/usr/bin/chromium";
 }
 
-/// Empty when the browser test can run; otherwise why not.
+/// Empty when the browser test can run; otherwise why not (a skip: the machine has no
+/// browser or no node).
 std::string missing_tool() {
   if (std::system("command -v node > /dev/null 2>&1") != 0) return "node is not on PATH (Node.js 18+ runs the browser test)";
   if (!std::filesystem::exists(chromium_path())) {
     return chromium_path() + " not found (Debian package chromium, or set TMA_CHROMIUM)";
   }
-  if (!std::filesystem::exists(kSource + "/tests/display/browser/node_modules/playwright-core")) {
-    return "playwright-core is not installed (scripts/install-deps.sh runs npm ci in tests/display/browser)";
-  }
   return "";
 }
+
+/// With node and a browser, a missing npm package is a setup error, not a skip.
+bool playwright_installed() {
+  return std::filesystem::exists(kSource + "/tests/display/browser/node_modules/playwright-core");
+}
+const char* const kNoPlaywright =
+    "playwright-core is not installed: run scripts/install-deps.sh (npm ci in tests/display/browser)";
 
 /// Runs the script on one committed run; its output goes to the test's log.
 int check(const std::string& run, const std::string& scenario, const std::string& out, const std::string& extra) {
@@ -44,6 +49,7 @@ int check(const std::string& run, const std::string& scenario, const std::string
 TEST(DisplayBrowser, HeadOnPairDrawsAConflictLine) {
   const std::string why = missing_tool();
   if (!why.empty()) GTEST_SKIP() << "browser test skipped: " << why;
+  if (!playwright_installed()) FAIL() << kNoPlaywright;
   // 10 s steps at 20x: 0.5 s an update; the pair is in conflict from the first updates.
   // Every update drawn is checked here, at the 20x.
   EXPECT_EQ(check("head_on", "head_on.yaml", "head_on",
@@ -54,6 +60,7 @@ TEST(DisplayBrowser, HeadOnPairDrawsAConflictLine) {
 TEST(DisplayBrowser, MixedScenarioAircraftAndStatusFollowTheRun) {
   const std::string why = missing_tool();
   if (!why.empty()) GTEST_SKIP() << "browser test skipped: " << why;
+  if (!playwright_installed()) FAIL() << kNoPlaywright;
   // 133 steps at 100x: 0.1 s an update, aircraft joining and leaving; 10 s watched.
   EXPECT_EQ(check("mixed", "mixed.yaml", "mixed", "--rate 100 --watch-s 10 --min-updates 40 --shot-min-aircraft 8"), 0);
 }
@@ -61,6 +68,7 @@ TEST(DisplayBrowser, MixedScenarioAircraftAndStatusFollowTheRun) {
 TEST(DisplayBrowser, LiveServiceAndPlantOverDdsWithAServiceRestart) {
   const std::string why = missing_tool();
   if (!why.empty()) GTEST_SKIP() << "browser test skipped: " << why;
+  if (!playwright_installed()) FAIL() << kNoPlaywright;
   // tma-advisord and tma-plant on DDS domain 42 (config/service/test, short mixed scenario,
   // 20x), the service killed and started again mid-run (check_live.mjs says what it checks).
   const std::string cmd = "node '" + kSource + "/tests/display/browser/check_live.mjs' --display '" +
