@@ -70,6 +70,10 @@ async function main() {
   const t0 = Date.now();
 
   const { url, proc } = await startDisplay(a);
+  // The display's CPU time over the watch (utime + stime, /proc/PID/stat, 1/100 s ticks).
+  const cpuS = () => { const f = readFileSync(`/proc/${proc.pid}/stat`, "utf8").split(") ")[1].split(" ");
+                       return (Number(f[11]) + Number(f[12])) / 100; };
+  const cpu0 = cpuS(), wall0 = Date.now();
   const browser = await chromium.launch({ executablePath: a.chromium, headless: true, args: ["--no-sandbox"] });
   try {
     const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
@@ -126,7 +130,9 @@ async function main() {
     if (expectPair && conflictSeenAt === null) failures.push(`no conflict line between ${expectPair} was drawn`);
     console.log(`check_display: ${seen.length} updates shown (${seen[0]}..${seen[seen.length - 1]}), ` +
                 `${mismatches} with other aircraft than the run, conflict ${expectPair ? expectPair + " at " + conflictSeenAt : "not asked"}, ` +
-                `frames received ${counters.framesReceived}, drawn ${counters.framesDrawn}, ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+                `frames received ${counters.framesReceived}, drawn ${counters.framesDrawn}, display CPU ` +
+                `${(100 * (cpuS() - cpu0) / ((Date.now() - wall0) / 1000)).toFixed(1)} % of one core, ` +
+                `${((Date.now() - t0) / 1000).toFixed(1)} s`);
   } finally {
     await browser.close();
     proc.kill("SIGTERM");
