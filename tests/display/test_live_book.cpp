@@ -104,5 +104,32 @@ TEST(LiveBook, DisposedAndSilentAircraftLeaveThePicture) {
   EXPECT_EQ(f.aircraft[0].id, "C");
 }
 
+TEST(LiveBook, AStatusFrameShowsTheServicesPictureTimeEvenIfTheSourceMovedOn) {
+  // A late status (a loaded machine): by the time the status of the picture at 230 s comes,
+  // the source has disposed of A (it left after that step) and B has its state at 240 s,
+  // and C entered at 240 s. The frame shows the picture at 230 s: A and B there, not C.
+  LiveBook book(SeparationMinima{}, 5s, 6, 10);
+  const auto t0 = Clock::now();
+  book.on_state(state("A", 230, 0), t0);
+  book.on_state(state("B", 230, 10000), t0);
+  book.on_state(state("B", 240, 11200), t0);
+  book.on_state(state("C", 240, -20000), t0);
+  book.on_state_disposed("A");
+  dds::StatusMessage st = status(23, true);
+  st.picture_time_s = 230;
+  book.on_status(std::move(st));
+  const DisplayFrame f = book.frame(t0);
+  ASSERT_EQ(f.aircraft.size(), 2u);
+  EXPECT_EQ(f.aircraft[0].id, "A");
+  EXPECT_EQ(f.aircraft[1].id, "B");
+  EXPECT_EQ(f.aircraft[1].state.x_m, 10000);  // B where it was at 230 s
+  // Then A is gone; without a status each aircraft is at its latest state.
+  const DisplayFrame g = book.frame(t0);
+  ASSERT_EQ(g.aircraft.size(), 2u);
+  EXPECT_EQ(g.aircraft[0].id, "B");
+  EXPECT_EQ(g.aircraft[0].state.x_m, 11200);
+  EXPECT_EQ(g.aircraft[1].id, "C");
+}
+
 }  // namespace
 }  // namespace tma::display

@@ -20,6 +20,8 @@ std::optional<int> parse_display_options(int argc, char** argv, DisplayOptions& 
   app.add_option("--rate", o.rate, "playback: K times real time (default 1); live: the service's clock rate K (default: its file's)")
       ->check(CLI::Range(0.01, 1000.0));
   app.add_flag("--loop", o.loop, "playback: start again after the last step");
+  app.add_flag("--wait-for-browser", o.wait_for_browser,
+               "playback: start when the first browser connects (it sees the run from its first step)");
   app.add_option("--service", o.service_file, "live: the service's YAML (airport, solver, DDS domain, topics, QoS)")
       ->check(CLI::ExistingFile)->capture_default_str();
   app.add_option("--domain", o.domain, "live: DDS domain id (default: the service file's)")->check(CLI::Range(0, 232));

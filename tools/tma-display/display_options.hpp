@@ -19,6 +19,7 @@ struct DisplayOptions {
   /// (default: its file's), which sets how long "two intervals" is on the page.
   std::optional<double> rate;
   bool loop = false;     ///< playback: start again after the last step
+  bool wait_for_browser = false;  ///< playback: start when the first browser connects
   // Live (no --play).
   std::string service_file;  ///< the service's YAML: airport, solver, topics, QoS, domain
   std::optional<int> domain;  ///< overrides the service file's

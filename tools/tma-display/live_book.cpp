@@ -63,21 +63,18 @@ LiveBook::LiveBook(SeparationMinima minima, Clock::duration forget_after, int ho
 
 void LiveBook::on_state(dds::StateMessage&& s, Clock::time_point now) {
   std::lock_guard<std::mutex> lock(mutex_);
-  auto it = tracks_.find(s.id);
-  if (it == tracks_.end()) {
-    const std::string id = s.id;
-    tracks_.emplace(id, Tracked{std::move(s), std::nullopt, now});
-  } else {
-    it->second.before = std::move(it->second.last);
-    it->second.last = std::move(s);
-    it->second.received = now;
-  }
+  Tracked& t = tracks_[s.id];
+  t.states.push_back(std::move(s));
+  while (t.states.size() > kStatesKept) t.states.pop_front();
+  t.received = now;
+  t.disposed = false;  // an id that comes back is a new flight
   states_changed_ = true;
 }
 
 void LiveBook::on_state_disposed(const std::string& id) {
   std::lock_guard<std::mutex> lock(mutex_);
-  tracks_.erase(id);
+  const auto it = tracks_.find(id);
+  if (it != tracks_.end()) it->second.disposed = true;
   advisories_.erase(id);
   states_changed_ = true;
 }
@@ -108,8 +105,8 @@ bool LiveBook::states_changed() const {
   return states_changed_;
 }
 
-DisplayAircraft LiveBook::aircraft_view(const Tracked& t) const {
-  const dds::StateMessage& s = t.last;
+DisplayAircraft LiveBook::aircraft_view(const Tracked& t, std::size_t index) const {
+  const dds::StateMessage& s = t.states[index];
   DisplayAircraft a;
   a.id = s.id;
   a.callsign = s.callsign;
@@ -118,9 +115,9 @@ DisplayAircraft LiveBook::aircraft_view(const Tracked& t) const {
   a.state = s.state;
   a.vertical_rate_mps = s.vertical_rate_mps;
   a.ground_speed_mps = s.state.tas_mps;  // until a second position gives the ground speed
-  if (t.before && s.time_s > t.before->time_s) {
-    a.ground_speed_mps = std::hypot(s.state.x_m - t.before->state.x_m, s.state.y_m - t.before->state.y_m) /
-                         (s.time_s - t.before->time_s);
+  if (index > 0 && s.time_s > t.states[index - 1].time_s) {
+    const dds::StateMessage& b = t.states[index - 1];
+    a.ground_speed_mps = std::hypot(s.state.x_m - b.state.x_m, s.state.y_m - b.state.y_m) / (s.time_s - b.time_s);
   }
   const auto adv = advisories_.find(s.id);
   if (adv != advisories_.end()) {
@@ -146,10 +143,29 @@ DisplayFrame LiveBook::frame(Clock::time_point now) {
       ++it;
     }
   }
+  // States within half a second of the picture time are of it (sources stamp whole steps).
+  constexpr double kSameTimeS = 0.5;
+  const bool with_status = pending_status_.has_value();
+  const double picture_s = with_status ? pending_status_->picture_time_s : 0.0;
   DisplayFrame f;
   for (const auto& [id, t] : tracks_) {
-    f.aircraft.push_back(aircraft_view(t));
-    f.time_s = std::max(f.time_s, t.last.time_s);
+    if (!with_status) {
+      if (t.disposed) continue;
+      f.aircraft.push_back(aircraft_view(t, t.states.size() - 1));
+      f.time_s = std::max(f.time_s, t.states.back().time_s);
+      continue;
+    }
+    // The latest state of the picture's time or before; none: it came after the picture.
+    std::size_t k = t.states.size();
+    while (k > 0 && t.states[k - 1].time_s > picture_s + kSameTimeS) --k;
+    if (k == 0) continue;
+    if (t.disposed && t.states.back().time_s < picture_s - kSameTimeS) continue;  // gone before it
+    f.aircraft.push_back(aircraft_view(t, k - 1));
+  }
+  // Disposed aircraft leave once shown at their last time (or when no status says when).
+  for (auto it = tracks_.begin(); it != tracks_.end();) {
+    const bool shown = !with_status || it->second.states.back().time_s <= picture_s + kSameTimeS;
+    it = it->second.disposed && shown ? tracks_.erase(it) : std::next(it);
   }
   f.update = last_update_;
   if (pending_status_) {
@@ -159,7 +175,7 @@ DisplayFrame LiveBook::frame(Clock::time_point now) {
     st.updates_seen = updates_seen_;
     st.deadlines_met = deadlines_met_;
     f.update = last_update_ = pending_status_->update;
-    f.time_s = pending_status_->picture_time_s;
+    f.time_s = picture_s;
     f.status = st;
     pending_status_.reset();
   }

@@ -5,6 +5,7 @@
 /// service's status. The readers' handlers only copy in (STYLE 8); the feed's own thread
 /// turns the book into a frame.
 #include <chrono>
+#include <deque>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -34,16 +35,22 @@ class LiveBook {
   bool status_pending() const;
   /// True when a state came since the last frame().
   bool states_changed() const;
-  /// The picture now; takes the pending status (if any) into the frame.
+  /// The picture now; takes the pending status (if any) into the frame. With a status,
+  /// each aircraft at the status's picture time (the service's picture: those it had a
+  /// state of by then, disposed or not since); without, each at its latest state.
   DisplayFrame frame(Clock::time_point now);
 
  private:
+  /// An aircraft's latest states, oldest first: a status's frame shows each aircraft at the
+  /// service's picture time, which the source may already have moved on from (its next
+  /// state, or its disposal, can arrive before a late status).
   struct Tracked {
-    dds::StateMessage last;
-    std::optional<dds::StateMessage> before;
+    std::deque<dds::StateMessage> states;
     Clock::time_point received;
+    bool disposed = false;  ///< kept until a frame at its last state's time has been made
   };
-  DisplayAircraft aircraft_view(const Tracked& t) const;
+  static constexpr std::size_t kStatesKept = 4;
+  DisplayAircraft aircraft_view(const Tracked& t, std::size_t index) const;
 
   mutable std::mutex mutex_;
   SeparationMinima minima_;

@@ -34,6 +34,10 @@ int main(int argc, char** argv) {
     // The one line a script waits for: where to point the browser.
     std::cout << "tma-display: serving http://" << o.server.host << ":" << server.port() << "/" << std::endl;
     if (run) {
+      hub.set_scene(run->scene_json);  // a browser that comes first gets the airport at once
+      while (o.wait_for_browser && server.open_streams() == 0 &&
+             !stop.wait_until(std::chrono::steady_clock::now() + std::chrono::milliseconds(50))) {
+      }
       display::play(*run, o, hub, stop);
       while (!stop.wait_until(std::chrono::steady_clock::now() + std::chrono::hours(1))) {
       }

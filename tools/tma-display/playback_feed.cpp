@@ -40,7 +40,6 @@ PlaybackRun load_playback_run(const DisplayOptions& o) {
 
 void play(const PlaybackRun& run, const DisplayOptions& o, EventHub& hub, service::StopSignal& stop) {
   using Clock = std::chrono::steady_clock;
-  hub.set_scene(run.scene_json);
   const double period_s = run.step_s / o.rate.value_or(1.0);
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s));
   do {

@@ -1,7 +1,7 @@
 #pragma once
 /// @file playback_feed.hpp
-/// @brief Plays a finished run to the hub: the scene from its scenario, then one frame per
-/// step every dt / rate seconds of wall time, on a drift-free clock.
+/// @brief Plays a finished run to the hub: one frame per step every dt / rate seconds of
+/// wall time, on a drift-free clock, after the scene from its scenario.
 #include <string>
 #include <vector>
 
@@ -21,7 +21,8 @@ struct PlaybackRun {
 /// Reads the run and its scenario; throws naming the file of a problem.
 PlaybackRun load_playback_run(const DisplayOptions& o);
 
-/// Publishes the run until the last frame (or forever with o.loop) or a stop request.
+/// Publishes the run's frames until the last (or forever with o.loop) or a stop request;
+/// the caller has set the hub's scene (run.scene_json) first.
 void play(const PlaybackRun& run, const DisplayOptions& o, EventHub& hub, service::StopSignal& stop);
 
 } // namespace tma::display

@@ -45,7 +45,9 @@ function activeByStep(csvPath) {
 
 /** Starts tma-display on a free loopback port; resolves with its URL and process. */
 function startDisplay(a) {
-  const args = ["--play", a.run, "--scenario", a.scenario, "--rate", a.rate, "--listen", "127.0.0.1:0"];
+  // From the run's first step whenever the browser comes (a loaded machine starts it late).
+  const args = ["--play", a.run, "--scenario", a.scenario, "--rate", a.rate, "--listen", "127.0.0.1:0",
+                "--wait-for-browser"];
   if (a.solver) args.push("--solver", a.solver);
   const proc = spawn(a.display, args, { stdio: ["ignore", "pipe", "pipe"] });
   let log = "";
