@@ -96,8 +96,12 @@ async function main() {
     advisord.kill("SIGKILL");
     const gone = await waitFor(page, (s) => s.serviceGone, 10 * INTERVAL_MS, "'service gone'");
     await page.screenshot({ path: path.join(a.out, "service_gone.png") });
-    // From the kill: at most 2 intervals after the last status, which came before the kill.
-    if (gone.ms > 2 * INTERVAL_MS + 250) failures.push(`'service gone' ${gone.ms} ms after the kill (want <= ${2 * INTERVAL_MS} ms + slack)`);
+    // From the kill: at most 2 intervals after the last status, which came before the kill,
+    // plus how late this script sees the page (its polls, on 2 loaded cores: up to ~0.3 s).
+    const slackMs = INTERVAL_MS;
+    if (gone.ms > 2 * INTERVAL_MS + slackMs) {
+      failures.push(`'service gone' ${gone.ms} ms after the kill (want <= ${2 * INTERVAL_MS} ms + ${slackMs} ms slack)`);
+    }
 
     advisord = startAdvisord(2);
     // Back: the first new status (update numbers restart, so any status after 'gone').
