@@ -69,11 +69,11 @@ TEST(DisplayBrowser, LiveServiceAndPlantOverDdsWithAServiceRestart) {
   const std::string why = missing_tool();
   if (!why.empty()) GTEST_SKIP() << "browser test skipped: " << why;
   if (!playwright_installed()) FAIL() << kNoPlaywright;
-  // tma-advisord and tma-plant on DDS domain 42 (config/service/test, short mixed scenario,
+  // tma-advisord and tma-plant on DDS domain 142 (config/service/test, short mixed scenario,
   // 20x), the service killed and started again mid-run (check_live.mjs says what it checks).
   const std::string cmd = "node '" + kSource + "/tests/display/browser/check_live.mjs' --display '" +
                           std::string(TMA_DISPLAY_BIN) + "' --advisord '" + std::string(TMA_ADVISORD_BIN) +
-                          "' --plant '" + std::string(TMA_PLANT_BIN) + "' --source '" + kSource + "' --domain 42" +
+                          "' --plant '" + std::string(TMA_PLANT_BIN) + "' --source '" + kSource + "' --domain 142" +
                           " --chromium '" + chromium_path() + "' --out '" + std::string(TMA_BROWSER_OUT) + "/live' 2>&1";
   std::cout << cmd << std::endl;
   EXPECT_EQ(std::system(cmd.c_str()), 0);

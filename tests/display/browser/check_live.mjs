@@ -15,7 +15,7 @@ import { mkdirSync, readFileSync, openSync } from "node:fs";
 import path from "node:path";
 import { chromium } from "playwright-core";
 
-const a = { chromium: process.env.TMA_CHROMIUM || "/usr/bin/chromium", domain: "42" };
+const a = { chromium: process.env.TMA_CHROMIUM || "/usr/bin/chromium", domain: "142" };
 for (let i = 2; i < process.argv.length; i += 2) a[process.argv[i].replace(/^--/, "").replace(/-/g, "_")] = process.argv[i + 1];
 for (const need of ["display", "advisord", "plant", "source", "out"]) {
   if (!a[need]) { console.error(`check_live: --${need} is required`); process.exit(2); }
