@@ -33,18 +33,28 @@ sim::SimOptions sim_options(const ReflyOptions& o, const std::string& scenario_p
   s.threads = o.threads;
   s.backend = o.backend;
   s.write_files = false;
+  s.on_step = o.on_step;
   return s;
 }
 
 } // namespace
 
-ReflyRun run_refly(const ReflyOptions& o, std::ostream* progress) {
-  ReflyRun run;
-  Airport airport = config::load_airport_config(o.airport_path);
-  if (o.radius_km) airport.tma_radius_m = static_cast<real>(*o.radius_km * 1000.0);
+ReflyInput load_refly_input(const ReflyOptions& o) {
+  ReflyInput in;
+  in.airport = config::load_airport_config(o.airport_path);
+  if (o.radius_km) in.airport.tma_radius_m = static_cast<real>(*o.radius_km * 1000.0);
   traffic::DatasetSpec dataset = o.dataset;
-  if (dataset.airport_icao.empty()) dataset.airport_icao = airport.name;
-  const traffic::RecordedTraffic traffic = traffic::load_recorded_traffic(dataset, airport, o.cleaning);
+  if (dataset.airport_icao.empty()) dataset.airport_icao = in.airport.name;
+  in.traffic = traffic::load_recorded_traffic(dataset, in.airport, o.cleaning);
+  return in;
+}
+
+ReflyRun run_refly(const ReflyOptions& o, std::ostream* progress) { return run_refly(o, load_refly_input(o), progress); }
+
+ReflyRun run_refly(const ReflyOptions& o, const ReflyInput& input, std::ostream* progress) {
+  ReflyRun run;
+  const Airport& airport = input.airport;
+  const traffic::RecordedTraffic& traffic = input.traffic;
 
   const std::string scenario_path = (std::filesystem::path(o.out_dir) / "scenario.yaml").string();
   const sim::SimOptions so = sim_options(o, scenario_path);
@@ -92,10 +102,7 @@ ReflyRun run_refly(const ReflyOptions& o, std::ostream* progress) {
   return run;
 }
 
-int run_refly_tool(const ReflyOptions& o, std::ostream& out, std::ostream* progress, ReflyRun* run_out) {
-  ReflyRun local;
-  ReflyRun& run = run_out != nullptr ? *run_out : local;
-  run = run_refly(o, progress);
+void write_refly_files(const ReflyOptions& o, const ReflyRun& run) {
   const ReflyScenario& s = run.scenario;
   const std::filesystem::path dir(o.out_dir);
   const config::SolverConfig solver = sim::solver_config(sim_options(o, run.scenario_yaml), {});
@@ -125,6 +132,15 @@ int run_refly_tool(const ReflyOptions& o, std::ostream& out, std::ostream* progr
        << ".\n\n";
     write_table_markdown(md, run.table);
   }
+}
+
+int run_refly_tool(const ReflyOptions& o, std::ostream& out, std::ostream* progress, ReflyRun* run_out) {
+  ReflyRun local;
+  ReflyRun& run = run_out != nullptr ? *run_out : local;
+  run = run_refly(o, progress);
+  write_refly_files(o, run);
+  const ReflyScenario& s = run.scenario;
+  const std::filesystem::path dir(o.out_dir);
 
   out << s.airport.name << " " << traffic::format_iso8601_utc(s.from_s) << " to " << traffic::format_iso8601_utc(s.to_s)
       << ": " << s.passages_in_window << " flights active in the " << s.airport.tma_radius_m / 1000 << " km TMA, "

@@ -5,6 +5,7 @@
 /// tma-sim's run (tools/tma-sim/sim_run.hpp), estimate F_1 and F_2 on each flight's recorded
 /// segment with the same performance model, and tabulate.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -12,6 +13,8 @@
 #include "adapters/refly/refly_scenario.hpp"
 #include "adapters/traffic/cleaning_settings.hpp"
 #include "adapters/traffic/dataset.hpp"
+#include "adapters/traffic/recorded_traffic.hpp"
+#include "core/airport.hpp"
 #include "core/plant_result.hpp"
 #include "refly_table.hpp"
 
@@ -34,7 +37,19 @@ struct ReflyOptions {
   bool whole_passage = false;            ///< arrivals' recorded segment to the track's end, not the gate
   std::string wind_yaml = "{kind: correlated}";
   traffic::CleaningSettings cleaning;
+  /// Sees every closed-loop update as it happens (tma-study's progress bar).
+  std::function<void(const StepLog&)> on_step;
 };
+
+/// The airport file (with the options' radius) and the data set read, cleaned and clipped
+/// in its frame: what every window of a day shares, so a study reads the data once.
+struct ReflyInput {
+  Airport airport;
+  traffic::RecordedTraffic traffic;
+};
+
+/// Throws what the airport loader and the readers throw.
+ReflyInput load_refly_input(const ReflyOptions& options);
 
 struct ReflyRun {
   ReflyScenario scenario;
@@ -47,6 +62,12 @@ struct ReflyRun {
 /// Builds, writes and flies the window; `progress` (optional) gets a line per update.
 /// Throws std::runtime_error (a bad file, a window with no flight, an unknown runway).
 ReflyRun run_refly(const ReflyOptions& options, std::ostream* progress);
+
+/// The same on data already read (the options' dataset and airport are not read again).
+ReflyRun run_refly(const ReflyOptions& options, const ReflyInput& input, std::ostream* progress);
+
+/// Writes a run's results.json, trajectory.csv, table.csv and table.md into options.out_dir.
+void write_refly_files(const ReflyOptions& options, const ReflyRun& run);
 
 /// run_refly plus the output files (table.csv, table.md, results.json, trajectory.csv) and
 /// the summary on `out`. Returns 0 when every flight finished by the window's end with no

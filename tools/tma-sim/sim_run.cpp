@@ -126,6 +126,7 @@ SimResult simulate_loaded(const SimOptions& o, const LoadedRun& run_cfg, std::os
   for (const Scenario& run : runs) {
     MpcController controller(model, solver.smc, types.table(), arrival_rwy, sc.wind, make_backend(solver, backend_name));
     auto on_step = [&](const StepLog& l) {
+      if (o.on_step) o.on_step(l);
       if (progress == nullptr) return;
       *progress << run.name << " step " << std::setw(4) << l.step << "  active " << std::setw(2) << l.active
                 << "  iterations " << std::setw(3) << l.iterations << "  solve " << std::fixed << std::setprecision(1)

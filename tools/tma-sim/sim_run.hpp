@@ -3,6 +3,7 @@
 /// @brief What tma-sim does, callable from tests: load configs, build the controller and
 /// plant, run, write outputs.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -25,6 +26,8 @@ struct SimOptions {
   std::optional<std::string> backend;  ///< auto | cpu | cuda (overrides the profile)
   bool quiet = false;
   bool write_files = true;
+  /// Sees every update's log as it happens (a progress bar), beside the `progress` lines.
+  std::function<void(const StepLog&)> on_step;
 };
 
 /// The solver profile a run uses: `options.solver_path`, else `scenario_default` (else the
