@@ -23,9 +23,8 @@ constexpr plot::Rgb kBusy = plot::hex(0xD84315);
 plot::Rgb window_colour(refly::WindowKind k) { return k == refly::WindowKind::Quiet ? kQuiet : kBusy; }
 
 void draw_windows(cairo_t* cr, const ChartFrame& f, const std::vector<refly::StudyWindow>& windows) {
-  const plot::TextStyle label{15, true, colour::kInk, 3};
-  for (std::size_t i = 0; i < windows.size(); ++i) {
-    const refly::StudyWindow& w = windows[i];
+  std::vector<plot::Box> labels;  // placed so far: a label takes the first row where it overlaps none
+  for (const refly::StudyWindow& w : windows) {
     const double x0 = f.x_px(w.from_s / 3600.0), x1 = f.x_px(w.to_s / 3600.0);
     cairo_rectangle(cr, x0, f.px.y0, x1 - x0, f.px.height());
     plot::set_colour(cr, window_colour(w.kind), 0.16);
@@ -33,10 +32,16 @@ void draw_windows(cairo_t* cr, const ChartFrame& f, const std::vector<refly::Stu
     plot::set_colour(cr, window_colour(w.kind), 0.8);
     cairo_set_line_width(cr, 1.2);
     cairo_stroke(cr);
-    // Two label rows, so labels of windows close together do not overlap.
-    const double y = f.px.y0 + 8 + 22 * static_cast<double>(i % 2);
-    plot::draw_text(cr, (x0 + x1) / 2, y, w.label(), {label.size_px, true, window_colour(w.kind), 3}, Align::Centre,
-                    VAlign::Top);
+    const plot::TextStyle style{15, true, window_colour(w.kind), 3};
+    const double half = plot::measure_text(cr, w.label(), style).width / 2 + 4, cx = (x0 + x1) / 2;
+    for (int row = 0;; ++row) {
+      const plot::Box box{cx - half, f.px.y0 + 8 + 22.0 * row, cx + half, f.px.y0 + 28 + 22.0 * row};
+      if (std::none_of(labels.begin(), labels.end(), [&](const plot::Box& b) { return b.overlaps(box); })) {
+        labels.push_back(box);
+        plot::draw_text(cr, cx, box.y0, w.label(), style, Align::Centre, VAlign::Top);
+        break;
+      }
+    }
   }
 }
 
@@ -83,12 +88,9 @@ void draw_bound(cairo_t* cr, const ChartFrame& f, int quiet_below) {
   plot::set_colour(cr, kQuiet);
   cairo_set_line_width(cr, 1.5);
   plot::stroke_dashed(cr, 8, 5);
-  plot::draw_text(cr, f.px.x1 - 8, y - 4,
-                  "low-density bound: fewer than " + std::to_string(quiet_below) + " aircraft active",
-                  {14, false, kQuiet, 3}, Align::Right, VAlign::Bottom);
 }
 
-void draw_legend(cairo_t* cr, double x, double y) {
+void draw_legend(cairo_t* cr, double x, double y, int quiet_below) {
   const plot::TextStyle text{15, false, colour::kInk, 0};
   cairo_move_to(cr, x, y);
   cairo_line_to(cr, x + 30, y);
@@ -109,6 +111,13 @@ void draw_legend(cairo_t* cr, double x, double y) {
     plot::draw_text(cr, cx + 34, y, t, text, Align::Left, VAlign::Middle);
     cx += 34 + plot::measure_text(cr, t, text).width + 26;
   }
+  cairo_move_to(cr, cx, y);
+  cairo_line_to(cr, cx + 30, y);
+  plot::set_colour(cr, kQuiet);
+  cairo_set_line_width(cr, 1.5);
+  plot::stroke_dashed(cr, 8, 5);
+  plot::draw_text(cr, cx + 38, y, "low-density bound (fewer than " + std::to_string(quiet_below) + " aircraft)", text,
+                  Align::Left, VAlign::Middle);
 }
 
 } // namespace
@@ -139,7 +148,7 @@ void render_concurrency(const refly::ConcurrencySeries& s, const std::vector<ref
     draw_series(cr, f, s);
     cairo_restore(cr);
     draw_x_axis(cr, f);
-    draw_legend(cr, f.px.x0, 96);
+    draw_legend(cr, f.px.x0, 96, quiet_below);
   });
 }
 

@@ -64,7 +64,7 @@ void render_fuel_bars(const std::vector<refly::ReflyRow>& rows, const std::strin
     if (r.simulated) top = std::max({top, r.fs_kg, r.f1_kg, r.f2_kg, r.mean_kg});
   }
   f.y_lo = 0;
-  f.y_hi = top * 1.12;
+  f.y_hi = top * 1.22;  // room for the marks above the tallest bar
   plot::write_png_and_svg(base, width_px, height_px, [&](cairo_t* cr) {
     plot::set_colour(cr, colour::kPage);
     cairo_paint(cr);

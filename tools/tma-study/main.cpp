@@ -20,8 +20,8 @@ int main(int argc, char** argv) {
   o.refly.out_dir = o.out_dir;
   tma::refly::ReflyCli cli(app, o.refly);
   std::string from, to;
-  app.add_option("--from", from, "start of the span the windows are chosen from (default: the UTC day on which most "
-                                 "flights entered the TMA)");
+  app.add_option("--from", from, "start of the span the windows are chosen from (default: the 24 h from a whole UTC hour "
+                                 "in which most flights entered the TMA)");
   app.add_option("--to", to, "end of that span (default: a day after its start)");
   app.add_option("--windows", o.windows, "windows to fly, in the order quiet 1, busy 1, quiet 2, busy 2")
       ->check(CLI::Range(1, 4))
@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
   app.add_option("--worst", o.worst_flights, "flights in each window's outlier figure")
       ->check(CLI::Range(1, 20))
       ->capture_default_str();
-  bool plain = false;
+  bool plain = false, verbose = false;
+  app.add_flag("--verbose", verbose, "log each window's type models (info)");
   app.add_flag("--plain-progress", plain, "progress as plain lines even on a terminal");
   CLI11_PARSE(app, argc, argv);
   if (const std::string error = cli.finish(); !error.empty()) {
@@ -63,6 +64,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   o.out_dir = o.refly.out_dir;
+  // Each window loads its types again; their model lines (info) would bury the progress.
+  // Surrogates stay visible (warnings), and every row's model is in the tables.
+  spdlog::set_level(verbose ? spdlog::level::info : spdlog::level::warn);
   o.progress_bar = !plain && isatty(fileno(stdout)) == 1;
   try {
     tma::study::run_study(o, std::cout);

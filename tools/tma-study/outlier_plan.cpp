@@ -175,7 +175,7 @@ void draw_panel(cairo_t* cr, const plot::Box& p, const std::vector<OutlierFlight
     y += 20;
     plot::draw_text(cr, p.x0 + 24, y, f.outcome, muted, Align::Left, VAlign::Top);
     y += 20;
-    for (const std::string& line : wrap(cr, f.reason, body, p.width() - 24)) {
+    for (const std::string& line : wrap(cr, f.reason, body, p.width() - 60)) {
       plot::draw_text(cr, p.x0 + 24, y, line, body, Align::Left, VAlign::Top);
       y += 19;
     }

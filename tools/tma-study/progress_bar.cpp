@@ -57,10 +57,12 @@ void ProgressBar::step(const StepLog& l) {
 
 void ProgressBar::end_window(const std::string& result) {
   const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  // Formatted apart, so the shared stream keeps its own precision.
+  std::ostringstream s;
+  s << "window " << index_ << "/" << windows_ << " " << label_ << " done in " << std::fixed << std::setprecision(0)
+    << elapsed_s << " s: " << result << "\n";
   if (redraw_) out_ << "\r\033[K";
-  out_ << "window " << index_ << "/" << windows_ << " " << label_ << " done in " << std::fixed << std::setprecision(0)
-       << elapsed_s << " s: " << result << "\n"
-       << std::flush;
+  out_ << s.str() << std::flush;
 }
 
 } // namespace tma::study

@@ -25,6 +25,12 @@ std::string clock_span(double from_s, double to_s) {
   return traffic::format_iso8601_utc(from_s).substr(11, 5) + "-" + traffic::format_iso8601_utc(to_s).substr(11, 5);
 }
 
+/// "2020-03-02 09:00 to 2020-03-03 09:00 UTC".
+std::string span_text(double from_s, double to_s) {
+  const std::string a = traffic::format_iso8601_utc(from_s), b = traffic::format_iso8601_utc(to_s);
+  return a.substr(0, 10) + " " + a.substr(11, 5) + " to " + b.substr(0, 10) + " " + b.substr(11, 5) + " UTC";
+}
+
 void write_concurrency_csv(const std::string& path, const refly::ConcurrencySeries& s) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot write");
@@ -130,7 +136,7 @@ StudyResult run_study(const StudyOptions& o, std::ostream& out) {
     throw std::runtime_error(o.refly.dataset.path.string() + ": no flight entered the " +
                              std::to_string(input.airport.tma_radius_m / 1000) + " km TMA of " + input.airport.name);
   }
-  const double day_from = o.day_from_s.value_or(refly::busiest_utc_day_s(passages));
+  const double day_from = o.day_from_s.value_or(refly::busiest_day_start_s(passages));
   const double day_to = o.day_to_s.value_or(day_from + 86400);
   result.series = refly::concurrency(passages, day_from, day_to);
   refly::WindowChoiceSettings choice = o.choice;
@@ -143,9 +149,9 @@ StudyResult run_study(const StudyOptions& o, std::ostream& out) {
   const fs::path dir(o.out_dir);
   write_concurrency_csv((dir / "concurrency.csv").string(), result.series);
   render_concurrency(result.series, windows, choice.quiet_below,
-                     input.airport.name + " " + traffic::format_iso8601_utc(day_from).substr(0, 10) +
-                         ": aircraft active in the " + std::to_string(static_cast<int>(input.airport.tma_radius_m / 1000)) +
-                         " km TMA",
+                     input.airport.name + ": aircraft active in the " +
+                         std::to_string(static_cast<int>(input.airport.tma_radius_m / 1000)) + " km TMA, " +
+                         span_text(day_from, day_to),
                      (dir / "concurrency").string());
   {
     std::ofstream md(dir / "windows.md");

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <stdexcept>
 
 #include "adapters/traffic/passage_window.hpp"
@@ -29,16 +28,21 @@ ConcurrencySeries concurrency(const std::vector<traffic::TmaPassage>& passages, 
   return c;
 }
 
-double busiest_utc_day_s(const std::vector<traffic::TmaPassage>& passages) {
+double busiest_day_start_s(const std::vector<traffic::TmaPassage>& passages) {
   if (passages.empty()) throw std::invalid_argument("no flight entered the TMA: no day to study");
-  constexpr double kDay = 86400;
-  std::map<double, int> entries;
-  for (const traffic::TmaPassage& p : passages) ++entries[std::floor(p.entry_time_s / kDay) * kDay];
-  double best = entries.begin()->first;
-  int most = 0;
-  for (const auto& [day, n] : entries) {
-    if (n > most) {
-      best = day;
+  constexpr double kHour = 3600, kDay = 86400;
+  std::vector<double> entries;
+  for (const traffic::TmaPassage& p : passages) entries.push_back(p.entry_time_s);
+  std::sort(entries.begin(), entries.end());
+  // Every whole hour from the first entry's to the last's (a few hundred for a day's data).
+  const double first = std::floor(entries.front() / kHour) * kHour, last = entries.back();
+  double best = first;
+  long most = 0;
+  for (double start = first; start <= last; start += kHour) {
+    const long n = std::lower_bound(entries.begin(), entries.end(), start + kDay) -
+                   std::lower_bound(entries.begin(), entries.end(), start);
+    if (n > most) {  // strict: ties keep the earliest
+      best = start;
       most = n;
     }
   }

@@ -22,9 +22,11 @@ struct ConcurrencySeries {
 ConcurrencySeries concurrency(const std::vector<traffic::TmaPassage>& passages, double from_s, double to_s,
                               double bin_s = 60);
 
-/// The UTC day (its midnight, s) on which most passages entered the TMA: the day a study
-/// looks at when none is given. A data set's stray tracks from other days (about 4 % of the
-/// SFO SWIM day) then do not stretch it. Throws std::invalid_argument when there are none.
-double busiest_utc_day_s(const std::vector<traffic::TmaPassage>& passages);
+/// The 24 hours, starting on a whole UTC hour, in which most passages entered the TMA: the
+/// day a study looks at when none is given. An airport's local day need not be a UTC day
+/// (the SFO day runs 08:00 to 08:00 UTC), and a data set's stray tracks from other days
+/// (about 4 % of the SFO SWIM day) do not stretch it. Ties: the earliest. Returns its start;
+/// throws std::invalid_argument when there are no passages.
+double busiest_day_start_s(const std::vector<traffic::TmaPassage>& passages);
 
 } // namespace tma::refly
