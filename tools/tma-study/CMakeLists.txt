@@ -10,6 +10,7 @@ add_library(tma_study_run STATIC
   progress_bar.cpp
   study_run.cpp
   study_totals.cpp
+  utc_span.cpp
   worst_flights.cpp
 )
 target_include_directories(tma_study_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)

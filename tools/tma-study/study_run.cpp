@@ -14,22 +14,13 @@
 #include "outlier_plan.hpp"
 #include "progress_bar.hpp"
 #include "study_totals.hpp"
+#include "utc_span.hpp"
 #include "worst_flights.hpp"
 
 namespace tma::study {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string clock_span(double from_s, double to_s) {
-  return traffic::format_iso8601_utc(from_s).substr(11, 5) + "-" + traffic::format_iso8601_utc(to_s).substr(11, 5);
-}
-
-/// "2020-03-02 09:00 to 2020-03-03 09:00 UTC".
-std::string span_text(double from_s, double to_s) {
-  const std::string a = traffic::format_iso8601_utc(from_s), b = traffic::format_iso8601_utc(to_s);
-  return a.substr(0, 10) + " " + a.substr(11, 5) + " to " + b.substr(0, 10) + " " + b.substr(11, 5) + " UTC";
-}
 
 void write_concurrency_csv(const std::string& path, const refly::ConcurrencySeries& s) {
   std::ofstream out(path);

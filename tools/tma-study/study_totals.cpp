@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "adapters/traffic/utc_time.hpp"
+#include "utc_span.hpp"
 
 namespace tma::study {
 namespace {
@@ -16,12 +17,6 @@ std::string num(double v, int precision) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(precision) << v;
   return s.str();
-}
-
-/// "14:50-15:20" (UTC clock times of the window; the date is the study's day).
-std::string clock_span(double from_s, double to_s) {
-  const std::string a = traffic::format_iso8601_utc(from_s), b = traffic::format_iso8601_utc(to_s);
-  return a.substr(11, 5) + "-" + b.substr(11, 5);
 }
 
 void csv_row(std::ostream& out, const std::string& label, const std::string& from, const std::string& to,
