@@ -93,7 +93,26 @@ void draw_axes(cairo_t* cr, const Map& m, double tick_m) {
                            {15, false, colour::kInk, 0});
 }
 
+/// Puts each start's number beside it, off the numbers placed before (flights entering at
+/// one point would print on top of each other).
+void draw_start_number(cairo_t* cr, Point s, const std::string& text, plot::Rgb c, std::vector<plot::Box>& placed) {
+  const plot::TextStyle style{16, true, c, 3};
+  const plot::TextSize size = plot::measure_text(cr, text, style);
+  const Point offsets[] = {{9, -9}, {9, 22}, {-9 - size.width, -9}, {-9 - size.width, 22}, {9, -30}, {9, 44}};
+  for (const Point& o : offsets) {
+    const plot::Box box{s.x + o.x, s.y + o.y - size.height, s.x + o.x + size.width, s.y + o.y};
+    if (&o != &offsets[5] &&
+        std::any_of(placed.begin(), placed.end(), [&](const plot::Box& b) { return b.overlaps(box); })) {
+      continue;
+    }
+    placed.push_back(box);
+    plot::draw_text(cr, box.x0, box.y1, text, style, Align::Left, VAlign::Bottom);
+    return;
+  }
+}
+
 void draw_flights(cairo_t* cr, const Map& m, const std::vector<OutlierFlight>& flights) {
+  std::vector<plot::Box> numbers;
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   for (std::size_t i = 0; i < flights.size(); ++i) {
@@ -114,8 +133,7 @@ void draw_flights(cairo_t* cr, const Map& m, const std::vector<OutlierFlight>& f
     if (!start.empty()) {
       const Point s = m.to_px(start.front().x, start.front().y);
       plot::draw_marker(cr, plot::Marker::Start, s.x, s.y, 6, flight_colour(i));
-      plot::draw_text(cr, s.x + 9, s.y - 9, std::to_string(i + 1), {16, true, flight_colour(i), 3}, Align::Left,
-                      VAlign::Bottom);
+      draw_start_number(cr, s, std::to_string(i + 1), flight_colour(i), numbers);
     }
   }
 }
