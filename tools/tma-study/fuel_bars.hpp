@@ -10,8 +10,9 @@
 
 namespace tma::study {
 
-/// Writes `<base>.png` and `<base>.svg`; the width grows with the number of flights.
+/// Writes `<base>.png` and `<base>.svg`; more than 36 flights go on panels stacked one
+/// above the other.
 void render_fuel_bars(const std::vector<refly::ReflyRow>& rows, const std::string& title, const std::string& subtitle,
-                      const std::string& base, int height_px = 760);
+                      const std::string& base);
 
 } // namespace tma::study
