@@ -74,14 +74,16 @@ std::string where_fuel_went(const ReflyRow& r) {
   return w.str();
 }
 
-std::string num(double v, int precision) {
+std::string num(double v, int precision) { return table_number(v, precision); }
+
+} // namespace
+
+std::string table_number(double v, int precision) {
   if (!std::isfinite(v)) return "";
   std::ostringstream s;
   s << std::fixed << std::setprecision(precision) << v;
   return s.str();
 }
-
-} // namespace
 
 double saving_pct(double fs_kg, double mean_kg) {
   return mean_kg > 0 ? 100.0 * (1.0 - fs_kg / mean_kg) : std::numeric_limits<double>::quiet_NaN();

@@ -60,6 +60,9 @@ struct RecordedFuel {
 /// The saving of one row, %: 100 (1 - fs / mean); NaN when mean is not > 0.
 double saving_pct(double fs_kg, double mean_kg);
 
+/// `v` with `precision` decimals, "" when not finite: the tables' number cells.
+std::string table_number(double v, int precision);
+
 /// Sums the simulated rows into the totals (F columns, counts, saving, CO2).
 ReflyTotals sum_rows(const std::vector<ReflyRow>& rows);
 

@@ -1,9 +1,6 @@
 #include "study_totals.hpp"
 
-#include <cmath>
 #include <fstream>
-#include <iomanip>
-#include <sstream>
 #include <stdexcept>
 
 #include "adapters/traffic/utc_time.hpp"
@@ -12,12 +9,7 @@
 namespace tma::study {
 namespace {
 
-std::string num(double v, int precision) {
-  if (!std::isfinite(v)) return "";
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(precision) << v;
-  return s.str();
-}
+std::string num(double v, int precision) { return refly::table_number(v, precision); }
 
 void csv_row(std::ostream& out, const std::string& label, const std::string& from, const std::string& to,
              const refly::ReflyTotals& t) {
