@@ -1,5 +1,6 @@
 #include "refly_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -96,7 +97,8 @@ ReflyRun run_refly(const ReflyOptions& o, const ReflyInput& input, std::ostream*
         catalog.table().at(static_cast<std::size_t>(run.scenario.scenario.aircraft[i].perf_index));
     const std::vector<RecordedSample> samples = traffic::to_recorded_samples(f.recorded);
     const real m = static_cast<real>(f.mass_kg);
-    recorded.push_back({fuel_estimate_1(perf, samples, m).fuel_kg, fuel_estimate_2(perf, samples, m).fuel_kg});
+    const FuelEstimate e1 = fuel_estimate_1(perf, samples, m), e2 = fuel_estimate_2(perf, samples, m);
+    recorded.push_back({e1.fuel_kg, e2.fuel_kg, std::max(e1.rejected_steps, e2.rejected_steps)});
   }
   run.table = make_refly_table(run.scenario, run.sim, recorded);
   return run;

@@ -160,7 +160,14 @@ ReflyTable make_refly_table(const ReflyScenario& s, const SimResult& sim, const 
     int level = 0;
     for (const TrajectoryRow& t : rows) level += std::fabs(t.control.climb_rad) < 0.5f * kDegToRad;
     r.level_share = rows.empty() ? 0.0 : static_cast<double>(level) / static_cast<double>(rows.size());
+    r.recorded_skipped_steps = recorded[i].skipped_steps;
     if (!(r.saving_pct >= 0)) r.where = where_fuel_went(r);
+    if (r.recorded_skipped_steps > 0) {
+      // Whatever the saving: F_1 and F_2 miss part of the passage F_s flies.
+      r.where += std::string(r.where.empty() ? "" : "; ") + "the recorded estimates skipped " +
+                 std::to_string(r.recorded_skipped_steps) + " step(s) (a recording gap over 300 s or a bad value): " +
+                 "F_1 and F_2 are too low";
+    }
     table.rows.push_back(r);
   }
   for (const SkippedPassage& k : s.skipped) {
@@ -180,7 +187,7 @@ void write_table_csv(const std::string& path, const ReflyTable& t) {
   if (!out) throw std::runtime_error(path + ": cannot write");
   out << "id,type,model,role,start,outcome,finished_in_window,separation_loss_steps,fs_kg,f1_kg,f2_kg,mean_f1_f2_kg,"
          "saving_pct,sim_time_s,recorded_time_s,sim_turn_deg,recorded_turn_deg,release_delay_s,level_share,"
-         "sim_end_z_m,recorded_end_z_m,sim_end_tas_mps,recorded_end_tas_mps,where\n";
+         "sim_end_z_m,recorded_end_z_m,sim_end_tas_mps,recorded_end_tas_mps,recorded_skipped_steps,where\n";
   auto q = [](const std::string& s) { return "\"" + s + "\""; };
   for (const ReflyRow& r : t.rows) {
     out << q(r.id) << ',' << r.type << ',' << r.model << ',' << r.role << ',' << q(r.start) << ',' << q(r.outcome)
@@ -190,16 +197,16 @@ void write_table_csv(const std::string& path, const ReflyTable& t) {
           << num(r.saving_pct, 3) << ',' << num(r.sim_time_s, 0) << ',' << num(r.recorded_time_s, 0) << ','
           << num(r.sim_turn_deg, 1) << ',' << num(r.recorded_turn_deg, 1) << ',' << num(r.release_delay_s, 0) << ','
           << num(r.level_share, 3) << ',' << num(r.sim_end_z_m, 0) << ',' << num(r.recorded_end_z_m, 0) << ','
-          << num(r.sim_end_tas_mps, 1) << ',' << num(r.recorded_end_tas_mps, 1);
+          << num(r.sim_end_tas_mps, 1) << ',' << num(r.recorded_end_tas_mps, 1) << ',' << r.recorded_skipped_steps;
     } else {
-      out << ",,,,,,,,,,,,,,";
+      out << ",,,,,,,,,,,,,,,";
     }
     out << ',' << q(r.where) << '\n';
   }
   const ReflyTotals& s = t.totals;
   out << "\"total\",,,,,\"" << s.simulated << " flown of " << s.flights << "\",,," << num(s.fs_kg, 3) << ','
       << num(s.f1_kg, 3) << ',' << num(s.f2_kg, 3) << ',' << num(s.mean_kg, 3) << ',' << num(s.saving_pct, 3)
-      << ",,,,,,,,,,,\n";
+      << ",,,,,,,,,,,,\n";
 }
 
 void write_table_markdown(std::ostream& out, const ReflyTable& t) {

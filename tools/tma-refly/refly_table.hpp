@@ -30,6 +30,7 @@ struct ReflyRow {
   double sim_end_z_m = 0, recorded_end_z_m = 0;      ///< at the simulated finish / the recorded segment's end
   double sim_end_tas_mps = 0, recorded_end_tas_mps = 0;
   double level_share = 0;        ///< share of the simulated steps flown level (|climb| < 0.5 deg)
+  int recorded_skipped_steps = 0; ///< recorded steps F_1 and F_2 burnt nothing on: not like for like
   std::string where;             ///< where the fuel went, for a flight worse than recorded
 };
 
@@ -55,6 +56,9 @@ struct ReflyTable {
 /// Fuel estimates of one recorded segment.
 struct RecordedFuel {
   double f1_kg = 0, f2_kg = 0;
+  /// Steps the estimates burnt nothing on (a gap of more than FuelEstimateSettings::max_gap_s
+  /// between two recorded points, a bad value): the larger of the two estimates' counts.
+  int skipped_steps = 0;
 };
 
 /// The saving of one row, %: 100 (1 - fs / mean); NaN when mean is not > 0.
