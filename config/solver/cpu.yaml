@@ -40,8 +40,11 @@ model:
   reference_profile: {enabled: true, angle_scale_deg: 3, decel_margin: 1.3, error_distance_max_m: 15000, descent_fraction: 0.85}
   # - No climb-descend-climb within a phase, and gentle control changes: arrivals never
   #   climb, departures never descend; the climb angle changes by at most 1 deg a step.
+  #   Arrivals may use the speed brakes (a throttle below 0, src/core/aircraft_state.hpp
+  #   Control): one that enters above its idle profile too close to stretch its path loses
+  #   the height and the speed together, as a pilot would, instead of looping.
   envelope: {arrival_climb_max_deg: 0, departure_climb_min_deg: 0, climb_change_max_deg: 1,
-             bank_change_max_deg: 10, throttle_change_max: 0.3}
+             bank_change_max_deg: 10, throttle_change_max: 0.3, arrival_speed_brake_max: 1}
   weights:
     arrival: {heading: 0.25, descent: 0.25, fuel: 0.10, approach_speed: 0.15, progress: 0.15, smoothness: 0.10}
     # Departures keep the report's weights: with a smoothness weight taken from bearing and

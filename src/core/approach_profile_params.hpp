@@ -17,6 +17,12 @@ struct ApproachProfile {
   /// speed, clean (a continuous descent at idle holds its speed on it): 2.1 deg for an
   /// A320 at 250 kt, where 3 deg would make it gain speed it cannot lose before the gate.
   real descent_tan = 0.0524f;
+  /// The steepest descent the path stretch plans with (path_stretch.hpp): descent_tan, or,
+  /// where an arrival may use the speed brakes (EnvelopeLimits::arrival_speed_brake_max),
+  /// the same share of the descent that holds the entry speed at idle with them out: a
+  /// height excess they can take off needs no longer path (an A320 at 250 kt: 4.1 deg
+  /// fully out against 2.1 clean, of which the profile takes descent_fraction).
+  real stretch_descent_tan = 0.0524f;
 };
 
 } // namespace tma

@@ -32,6 +32,12 @@ TMA_HD inline real drag_n(const PerformanceParams& p, AeroConfig cfg, real mass_
   return (cd0 + k * cl * cl) * qs;
 }
 
+/// Drag (N) the speed brakes add, deployed a fraction `deployed` (0 to 1) of their travel:
+/// the increment of zero-lift drag grows linearly with the deflection.
+TMA_HD inline real speed_brake_drag_n(const PerformanceParams& p, real tas_mps, const Air& air, real deployed) {
+  return deployed * p.cd0_speed_brake * 0.5f * air.density * tas_mps * tas_mps * p.wing_area_m2;
+}
+
 TMA_HD inline real drag_n(const PerformanceParams& p, AeroConfig cfg, real mass_kg, real tas_mps,
                           const Air& air, real climb_rad, real bank_rad) {
   return drag_n(p, cfg, mass_kg, tas_mps, air, control_trig(climb_rad, bank_rad));

@@ -50,15 +50,17 @@ struct AirStep {
   real fuel_kg;        ///< burned during the step
 };
 
-/// The wind-free part of one step (report eq. hor):
+/// The wind-free part of one step (report eq. hor) at a given thrust, with the speed brakes
+/// out by `speed_brake` (0 to 1; PerformanceParams::cd0_speed_brake):
 ///   z += dt v sin gamma,  v += dt ((T - D)/m - g sin gamma),
 ///   chi += dt L sin(phi) / (m v) = dt g tan(phi) cos(gamma) / v,  m -= dt FF(T).
-TMA_HD inline AirStep step_air(const PerformanceParams& p, AeroConfig cfg, const AircraftState& s, const Control& c,
-                               const ControlTrig& trig, real dt_s) {
-  const Air air = isa_air(s.z_m);
-  const ThrustLimits lim = thrust_limits(p, s.tas_mps, s.z_m, air);
-  const real thrust = thrust_from_throttle(lim, c.throttle);
-  const real drag = drag_n(p, cfg, s.mass_kg, s.tas_mps, air, trig);
+/// `air` is the ISA air at s.z_m. The fuel estimates call it with the thrust their inverse
+/// dynamics solved for.
+TMA_HD inline AirStep step_air_at_thrust(const PerformanceParams& p, AeroConfig cfg, const AircraftState& s,
+                                         const Air& air, real thrust, real speed_brake, const ControlTrig& trig,
+                                         real dt_s) {
+  real drag = drag_n(p, cfg, s.mass_kg, s.tas_mps, air, trig);
+  if (speed_brake > 0.0f) drag += speed_brake_drag_n(p, s.tas_mps, air, speed_brake);
   const real cos_g = trig.cos_climb;
   const real sin_g = trig.sin_climb;
   const real v = s.tas_mps > 1.0f ? s.tas_mps : 1.0f;
@@ -73,6 +75,16 @@ TMA_HD inline AirStep step_air(const PerformanceParams& p, AeroConfig cfg, const
   a.thrust_n = thrust;
   a.fuel_kg = fuel;
   return a;
+}
+
+/// The wind-free part of one step under control c: thrust from its throttle (SPEC C6),
+/// idle with the speed brakes out when the throttle is below 0 (Control).
+TMA_HD inline AirStep step_air(const PerformanceParams& p, AeroConfig cfg, const AircraftState& s, const Control& c,
+                               const ControlTrig& trig, real dt_s) {
+  const Air air = isa_air(s.z_m);
+  const ThrustLimits lim = thrust_limits(p, s.tas_mps, s.z_m, air);
+  const real thrust = thrust_from_throttle(lim, engine_throttle(c));
+  return step_air_at_thrust(p, cfg, s, air, thrust, speed_brake_deployed(c), trig, dt_s);
 }
 
 /// Completes a step with the wind w: x += dt (v cos chi cos gamma + u),

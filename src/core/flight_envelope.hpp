@@ -43,14 +43,14 @@ TMA_HD inline unsigned check_state_envelope(const EnvelopeLimits& e, const Aircr
   return v;
 }
 
-/// Control constraints: throttle in [0, 1] (T between idle and maximum, SPEC C6),
-/// |bank| <= bank_max, climb within [climb_min, climb_max].
 /// The limits of one phase of flight: an arrival's climb angle capped at
-/// arrival_climb_max_rad, a departure's floored at departure_climb_min_rad (issue 15).
+/// arrival_climb_max_rad and its throttle floored at the speed brakes' limit, a departure's
+/// climb angle floored at departure_climb_min_rad (issue 15).
 TMA_HD inline EnvelopeLimits phase_envelope(const EnvelopeLimits& e, Role role) {
   EnvelopeLimits out = e;
   if (role == Role::Arrival) {
     out.climb_max_rad = std::fmin(e.climb_max_rad, e.arrival_climb_max_rad);
+    out.throttle_min = -e.arrival_speed_brake_max;
   } else {
     out.climb_min_rad = std::fmax(e.climb_min_rad, e.departure_climb_min_rad);
   }
@@ -77,8 +77,11 @@ TMA_HD inline EnvelopeLimits task_state_envelope(const EnvelopeLimits& e, const 
   return r;
 }
 
+/// Control constraints: throttle in [throttle_min, 1] (T between idle and maximum, SPEC C6,
+/// and below 0 the speed brakes, Control), |bank| <= bank_max, climb within
+/// [climb_min, climb_max].
 TMA_HD inline unsigned check_control_envelope(const EnvelopeLimits& e, const Control& c) {
-  const bool ok = c.throttle >= 0.0f && c.throttle <= 1.0f && c.bank_rad >= -e.bank_max_rad &&
+  const bool ok = c.throttle >= e.throttle_min && c.throttle <= 1.0f && c.bank_rad >= -e.bank_max_rad &&
                   c.bank_rad <= e.bank_max_rad && c.climb_rad >= e.climb_min_rad &&
                   c.climb_rad <= e.climb_max_rad;
   return ok ? 0u : kViolControl;

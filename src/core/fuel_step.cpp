@@ -16,12 +16,14 @@ FuelEstimateStep fly_solved_step(const PerformanceParams& p, AeroConfig cfg, con
   out.below_idle += solved.required_thrust_n < lim.idle_n;
   real thrust = solved.required_thrust_n;
   if (settings.clip_thrust_to_limits) thrust = std::clamp(thrust, lim.idle_n, lim.max_n);
-  // The throttle that gives this thrust at this state; outside [0, 1] when not clipped, which
-  // step_air's linear thrust_from_throttle carries through unchanged.
+  // The throttle that gives this thrust at this state (SPEC C6), for the record: outside
+  // [0, 1] when not clipped. The step flies the thrust itself, never the speed brakes, which
+  // a throttle below 0 would mean to step_air.
   const real span = lim.max_n - lim.idle_n;
   const real throttle = span > 0.0f ? (thrust - lim.idle_n) / span : 0.0f;
   const Control c{throttle, solved.bank_rad, solved.climb_rad};
-  const StepResult r = step_dynamics(p, cfg, s, c, solved.wind, dt);
+  const AirStep air = step_air_at_thrust(p, cfg, s, isa_air(s.z_m), thrust, 0.0f, control_trig(c), dt);
+  const StepResult r = step_with_wind(s, air, solved.wind, dt);
 
   FuelEstimateStep step;
   step.time_s = time_s;

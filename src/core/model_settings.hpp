@@ -24,6 +24,14 @@ struct EnvelopeLimits {
   /// report's formulation); the flyable profiles set both to 0 (level flight allowed).
   real arrival_climb_max_rad = 10.0f * kDegToRad;
   real departure_climb_min_rad = -6.0f * kDegToRad;
+  /// Lowest throttle of a plan: 0 (idle, SPEC C6), or below 0 where the speed brakes may be
+  /// used (Control). Set per phase of flight by phase_envelope, from the setting below.
+  real throttle_min = 0.0f;
+  /// How far an arrival's plan may put the speed brakes out (0 to 1; 0: never, the report's
+  /// formulation). An arrival that enters above its idle descent profile and too close to
+  /// stretch its path, as San Francisco's arrivals over the bay do, can only lose the height
+  /// and the speed together with them (issue 16: without them it looped near the runway).
+  real arrival_speed_brake_max = 0.0f;
   /// Largest change of each control from one step to the next, and from the control flown
   /// now to a plan's first step (smc_kernels.hpp limit_control_change; 0: unlimited, the
   /// report's formulation). A plan a pilot can fly changes its climb angle gently: with

@@ -5,9 +5,9 @@
 /// leg (issue 16: the recorded SFO arrivals enter above the profile, and with a fixed join
 /// point they flew to it and lost the height in loops there).
 ///
-/// An aircraft at height z needs the distance to go at which its profile (costs/
-/// approach_profile.hpp) is at z: the level segment and the descent at the type's idle
-/// angle. Speed above the profile's entry speed counts as height, v^2 / 2g (at idle on the
+/// An aircraft at height z needs the distance to go from which it can still make its profile
+/// (costs/approach_profile.hpp): the level segment and the descent at the type's idle angle,
+/// or at the steeper one the speed brakes allow where the envelope lets it use them. Speed above the profile's entry speed counts as height, v^2 / 2g (at idle on the
 /// profile's descent it has nowhere else to go). With the join point J moved out by e the
 /// intercept field's distance to go grows (about 2 e for an aircraft behind J, which flies
 /// out on the downwind side and back); prepare_tasks takes the smallest e, in whole steps,
@@ -36,6 +36,14 @@ namespace tma {
 inline real profile_distance_at_height_m(const ApproachProfile& p, real z_m) {
   if (z_m < p.gate_z_m) return z_m / p.glide_tan;
   return p.gate_m + p.decel_m + (z_m - p.gate_z_m) / p.descent_tan;
+}
+
+/// The shortest distance to go from which an arrival at height z_m still makes the gate:
+/// the profile's, descending at the steepest angle it may plan (stretch_descent_tan: with
+/// the speed brakes where allowed) down to the level segment.
+inline real shortest_distance_from_height_m(const ApproachProfile& p, real z_m) {
+  if (z_m < p.gate_z_m) return z_m / p.glide_tan;
+  return p.gate_m + p.decel_m + (z_m - p.gate_z_m) / p.stretch_descent_tan;
 }
 
 /// Whether an aircraft at p flying runway-frame heading chi is established on the final
@@ -69,7 +77,7 @@ inline real join_extension_m(RunwayPoint p, real chi_runway_rad, real z_m, real 
   if (on_final_approach_course(p, chi_runway_rad, f)) return 0.0f;
   const real excess_v2 = tas_mps * tas_mps - profile.entry_tas_mps * profile.entry_tas_mps;
   const real energy_z_m = z_m + (excess_v2 > 0.0f ? excess_v2 / (2.0f * 9.80665f) : 0.0f);
-  const real needed_m = profile_distance_at_height_m(profile, energy_z_m - f.stretch_tolerance_m);
+  const real needed_m = shortest_distance_from_height_m(profile, energy_z_m - f.stretch_tolerance_m);
   // From the nominal join point, whatever extension `f` carries now (the reference flight
   // passes its own back in: measured against that, the longest path gained nothing over
   // itself and the stretch flipped between it and 0 every other time).

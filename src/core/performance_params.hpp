@@ -5,6 +5,9 @@
 
 namespace tma {
 
+/// Speed-brake drag coefficient fully out, for every type (PerformanceParams::cd0_speed_brake).
+constexpr real kSpeedBrakeCd0 = 0.02f;
+
 /// Everything the dynamics need about a type, in SI. Filled from OpenAP's files by
 /// `adapters/performance` or from the built-in A320 (`a320_performance()` in performance.hpp). Derived coefficients
 /// (approach configuration, thrust references) are filled by `finalise_performance`.
@@ -19,6 +22,11 @@ struct PerformanceParams {
   real cd0 = 0;             ///< clean zero-lift drag
   real k = 0;               ///< clean induced-drag factor
   real cd0_gear = 0;        ///< added by the landing gear
+  /// Added by the speed brakes (flight spoilers) fully out. OpenAP has no figure for them;
+  /// the default is ours: it about doubles an A320's idle descent rate at 250 kt, the rule
+  /// of thumb for airliners' flight spoilers (2.1 to 4.1 deg at 1,500 m at constant speed,
+  /// 900 ft/min more; test_dynamics SpeedBrakesSteepenTheIdleDescent).
+  real cd0_speed_brake = kSpeedBrakeCd0;
   real flap_lambda_f = 0;   ///< OpenAP flap parameters
   real flap_cf_c = 0;
   real flap_sf_s = 0;

@@ -76,21 +76,28 @@ ReferenceFlight arrival_reference(const PerformanceParams& perf, const ModelSett
     }
     const AeroConfig cfg = aero_config_for(m.approach, Role::Arrival, runway, s);
     // Height onto the profile with a 20 s time constant, within the arrival's climb limits,
-    // but never so steep at idle that it flies faster than the profile's speed: energy
-    // above the profile stays in height (it is dissipated on the level segment) rather
-    // than turning into speed that idle drag cannot take off before the gate.
+    // but never so steep that it flies faster than the profile's speed at idle with the
+    // speed brakes as far out as the envelope allows (none in the report's formulation):
+    // energy above that stays in height (it is dissipated on the level segment) rather
+    // than turning into speed that drag cannot take off before the gate.
     const real s_next = flow.distance_m - s.tas_mps * kDt;
     const real dz = profile_height_m(p, s_next) - s.z_m;
     real climb = std::clamp(std::atan2(dz, 20.0f * s.tas_mps), e.climb_min_rad, e.climb_max_rad);
     const real want_accel = std::clamp((profile_tas_mps(p, s_next) - s.tas_mps) / 10.0f, -1.0f, 1.0f);
-    const real sin_hold = (level_acceleration_mps2(perf, cfg, s, 0.0f) - want_accel) / 9.80665f;
+    const real a_idle = level_acceleration_mps2(perf, cfg, s, 0.0f);
+    const real a_braked = e.throttle_min < 0.0f ? level_acceleration_mps2(perf, cfg, s, e.throttle_min) : a_idle;
+    const real sin_hold = (a_braked - want_accel) / 9.80665f;
     if (sin_hold > -1.0f && sin_hold < 1.0f) climb = std::clamp(climb, std::asin(sin_hold), e.climb_max_rad);
-    // Idle, unless slower than the profile wants (then the thrust that holds its speed).
+    // The level acceleration that gives the wanted one on this climb angle: idle thrust
+    // and as much speed brake as that takes, or the thrust that holds the speed when
+    // slower than the profile wants.
+    const real need = want_accel + 9.80665f * std::sin(climb);
     real tau = 0.0f;
     if (s.tas_mps < profile_tas_mps(p, s_next) - 1.0f) {
-      const real a0 = level_acceleration_mps2(perf, cfg, s, 0.0f), a1 = level_acceleration_mps2(perf, cfg, s, 1.0f);
-      const real need = 9.80665f * std::sin(climb) - a0;
-      tau = a1 > a0 ? std::clamp(need / (a1 - a0), 0.0f, 1.0f) : 0.0f;
+      const real a1 = level_acceleration_mps2(perf, cfg, s, 1.0f);
+      tau = a1 > a_idle ? std::clamp((9.80665f * std::sin(climb) - a_idle) / (a1 - a_idle), 0.0f, 1.0f) : 0.0f;
+    } else if (need < a_idle && a_braked < a_idle) {
+      tau = e.throttle_min * std::clamp((a_idle - need) / (a_idle - a_braked), 0.0f, 1.0f);
     }
     const Control c{tau, bank_towards(s.chi_rad, flow_heading_local(runway, flow), s.tas_mps), climb};
     fly(perf, cfg, c, s, r);

@@ -20,7 +20,7 @@ TMA_HD inline real clamp_real(real v, real lo, real hi) { return v < lo ? lo : (
 /// A control drawn uniformly within the bounds (report 3.2, Algorithm 1 line "initial").
 TMA_HD inline Control uniform_control(const EnvelopeLimits& e, RngStream& rng) {
   Control c;
-  c.throttle = rng.uniform();
+  c.throttle = e.throttle_min + (1.0f - e.throttle_min) * rng.uniform();
   c.bank_rad = -e.bank_max_rad + 2.0f * e.bank_max_rad * rng.uniform();
   c.climb_rad = e.climb_min_rad + (e.climb_max_rad - e.climb_min_rad) * rng.uniform();
   return c;
@@ -32,7 +32,7 @@ constexpr int kNormalsPerPerturbation = 3;
 /// Adds Gaussian white noise and clips to the bounds (Algorithm 1 line "perturb").
 TMA_HD inline Control perturb_control(const EnvelopeLimits& e, const PerturbationSigma& p,
                                       Control c, RngStream& rng) {
-  c.throttle = clamp_real(c.throttle + p.throttle * rng.normal(), 0.0f, 1.0f);
+  c.throttle = clamp_real(c.throttle + p.throttle * rng.normal(), e.throttle_min, 1.0f);
   c.bank_rad = clamp_real(c.bank_rad + p.bank_rad * rng.normal(), -e.bank_max_rad, e.bank_max_rad);
   c.climb_rad = clamp_real(c.climb_rad + p.climb_rad * rng.normal(), e.climb_min_rad, e.climb_max_rad);
   return c;
@@ -65,7 +65,7 @@ TMA_HD inline void limit_plan_changes(const EnvelopeLimits& e, const Control* fl
     // these bounds: the bounds win over the rate.
     c.bank_rad = clamp_real(c.bank_rad, -e.bank_max_rad, e.bank_max_rad);
     c.climb_rad = clamp_real(c.climb_rad, e.climb_min_rad, e.climb_max_rad);
-    c.throttle = clamp_real(c.throttle, 0.0f, 1.0f);
+    c.throttle = clamp_real(c.throttle, e.throttle_min, 1.0f);
     plan[k] = c;
   }
 }

@@ -61,6 +61,13 @@ ApproachProfile approach_profile_for(const PerformanceParams& perf, const ModelS
   const real accel = level_acceleration_mps2(perf, AeroConfig::Clean, mid, 0.0f);
   const real sin_idle = std::fmin(std::fmax(-accel / 9.80665f, 0.01f), std::sin(-m.envelope.climb_min_rad));
   p.descent_tan = std::fmin(std::tan(std::asin(m.profile.descent_fraction * sin_idle)), p.glide_tan);
+  p.stretch_descent_tan = p.descent_tan;
+  const real brakes = m.envelope.arrival_speed_brake_max;
+  if (brakes > 0.0f) {
+    const real braked = level_acceleration_mps2(perf, AeroConfig::Clean, mid, -brakes);
+    const real sin_braked = std::fmin(std::fmax(-braked / 9.80665f, sin_idle), std::sin(-m.envelope.climb_min_rad));
+    p.stretch_descent_tan = std::fmax(std::tan(std::asin(m.profile.descent_fraction * sin_braked)), p.descent_tan);
+  }
   p.decel_m = m.profile.decel_margin *
               idle_level_decel_distance_m(perf, m, p.gate_z_m, p.entry_tas_mps, p.gate_tas_mps, now.mass_kg);
   return p;

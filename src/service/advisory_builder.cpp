@@ -48,7 +48,7 @@ void AdvisoryBuilder::fill_steps(dds::AdvisoryMessage& a, const Track& t, const 
     dds::PlanStepMessage s;
     s.time_s = t.time_s + static_cast<double>(k + 1) * model_.dt_s;
     s.control = controls[k];
-    s.thrust_n = thrust_from_throttle(thrust_limits(p, from.tas_mps, from.z_m), controls[k].throttle);
+    s.thrust_n = thrust_from_throttle(thrust_limits(p, from.tas_mps, from.z_m), engine_throttle(controls[k]));
     s.state = predicted[k];
     a.trajectory.push_back(s);
   }

@@ -87,21 +87,21 @@ TEST(ClosedLoop, ArrivalsFromEverySideLandFirstTimeOnAContinuousDescent) {
 }
 
 // Arrivals that enter San Francisco's TMA 1-2 km above their profile, as the recorded ones
-// do: the guidance stretches the path (path_stretch.hpp), so each loses the height on a
-// longer downwind or base leg and lands without a loop (less than a full turn more than its
-// reference flight, which flies the same stretched guidance), in at most 1.25 times the
-// reference's time and fuel, and never climbs. Without the stretch they turned 456-651 deg
-// and burnt 1.8-2 times the fuel of the stretched ones (measured). ARR150H enters beside
-// the final approach beyond the farthest join point the TMA allows, where moving the join
-// point along the axis cannot lengthen its path: it is held only to landing.
+// do: the guidance stretches the path (path_stretch.hpp) as far as the speed brakes cannot
+// take the height off, so each loses it on a longer downwind or base leg or on a steeper
+// descent and lands without a loop (less than a full turn more than its reference flight,
+// which flies the same guidance), in at most 1.25 times the reference's time and fuel, and
+// never climbs. Without the stretch they turned 456-651 deg and burnt 1.8-2 times the fuel
+// of the stretched ones; ARR150H and ARR118H, beside and on the final approach beyond the
+// farthest join point, where no stretch along the axis is possible, looped without the
+// speed brakes (measured).
 TEST(ClosedLoop, HighArrivalsLoseTheHeightOnAStretchedPathNotInLoops) {
   const SimResult r = run("high_arrivals.yaml");
-  ASSERT_EQ(r.aircraft.size(), 4u);
+  ASSERT_EQ(r.aircraft.size(), 5u);
   for (const AircraftResult& a : r.aircraft) {
     ASSERT_EQ(a.outcome, Outcome::Landed) << a.id << " " << a.failure;
     const FlightQuality q = flight_quality(a.role, rows_of(r.trajectory, a.id));
     EXPECT_LE(q.height_reversal_m, 30.0) << a.id;
-    if (a.id == "ARR150H") continue;
     ASSERT_TRUE(a.reference.reached) << a.id;
     EXPECT_LT(a.reference.turn_deg, 360.0) << a.id;
     EXPECT_LT(q.total_turn_deg, a.reference.turn_deg + 180.0) << a.id;

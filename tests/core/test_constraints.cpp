@@ -7,6 +7,7 @@
 #include "core/flight_envelope.hpp"
 #include "core/landing_envelope.hpp"
 #include "core/separation.hpp"
+#include "core/smc_kernels.hpp"
 
 namespace tma {
 namespace {
@@ -54,6 +55,34 @@ TEST(Envelope, ControlLimits) {
   EXPECT_EQ(check_control_envelope(e, Control{1.1f, 0, 0}), unsigned{kViolControl});
   EXPECT_EQ(check_control_envelope(e, Control{0.5f, 30 * kDegToRad, 0}), unsigned{kViolControl});
   EXPECT_EQ(check_control_envelope(e, Control{0.5f, 0, -7 * kDegToRad}), unsigned{kViolControl});
+}
+
+// Speed brakes are a throttle below 0 (Control): only arrivals, and only where the profile
+// allows them; the report's formulation keeps every throttle in [0, 1].
+TEST(Envelope, OnlyArrivalsMayPlanWithTheSpeedBrakesAndOnlyWhereAllowed) {
+  EnvelopeLimits e;
+  EXPECT_EQ(phase_envelope(e, Role::Arrival).throttle_min, 0.0f);
+  EXPECT_EQ(check_control_envelope(phase_envelope(e, Role::Arrival), Control{-0.1f, 0, 0}), unsigned{kViolControl});
+  e.arrival_speed_brake_max = 0.8f;
+  const EnvelopeLimits arrival = phase_envelope(e, Role::Arrival);
+  const EnvelopeLimits departure = phase_envelope(e, Role::Departure);
+  EXPECT_EQ(check_control_envelope(arrival, Control{-0.8f, 0, 0}), 0u);
+  EXPECT_EQ(check_control_envelope(arrival, Control{-0.9f, 0, 0}), unsigned{kViolControl});
+  EXPECT_EQ(check_control_envelope(departure, Control{-0.1f, 0, 0}), unsigned{kViolControl});
+  // The optimiser's draws stay inside: uniform ones span the arrival's whole range.
+  RngStream rng(7, RngPurpose::InitialControls, 0, 0, 0, 0);
+  real lowest = 1.0f;
+  for (int i = 0; i < 2000; ++i) {
+    const Control a = uniform_control(arrival, rng);
+    const Control d = uniform_control(departure, rng);
+    ASSERT_GE(a.throttle, -0.8f);
+    ASSERT_LE(a.throttle, 1.0f);
+    ASSERT_GE(d.throttle, 0.0f);
+    ASSERT_GE(perturb_control(departure, PerturbationSigma{0.5f, 0, 0}, Control{0.0f, 0, 0}, rng).throttle, 0.0f);
+    ASSERT_GE(perturb_control(arrival, PerturbationSigma{0.5f, 0, 0}, Control{-0.8f, 0, 0}, rng).throttle, -0.8f);
+    lowest = std::fmin(lowest, a.throttle);
+  }
+  EXPECT_LT(lowest, -0.7f);
 }
 
 TEST(Separation, CylinderIsHorizontalOrVertical) {

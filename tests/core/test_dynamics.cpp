@@ -91,5 +91,32 @@ TEST(Dynamics, ApproachConfigurationOnlyForSlowArrivalsNearTheThreshold) {
   EXPECT_EQ(aero_config_for(a, Role::Arrival, rw, s), AeroConfig::Clean);
 }
 
+// The speed brakes (a throttle below 0): the idle descent that holds the speed steepens
+// from the clean 2.1 deg of an A320 at 250 kt to about 4.1 deg fully out (its descent rate
+// about doubles), the fuel flow stays idle's, and half out gives half the extra drag.
+TEST(Dynamics, SpeedBrakesSteepenTheIdleDescent) {
+  const PerformanceParams p = a320_performance();
+  AircraftState s;
+  s.z_m = 1500;
+  s.tas_mps = 128.6f;
+  s.mass_kg = 64000;
+  const auto descent_deg = [&](real throttle) {
+    return std::asin(-level_acceleration_mps2(p, AeroConfig::Clean, s, throttle) / kG0) * kRadToDeg;
+  };
+  EXPECT_NEAR(descent_deg(0.0f), 2.1, 0.25);
+  EXPECT_NEAR(descent_deg(-1.0f), 4.1, 0.3);
+  EXPECT_NEAR(descent_deg(-0.5f) - descent_deg(0.0f), 0.5 * (descent_deg(-1.0f) - descent_deg(0.0f)), 0.02);
+  const Control idle{0.0f, 0, -3 * kDegToRad}, braked{-1.0f, 0, -3 * kDegToRad};
+  const AirStep a = step_air(p, AeroConfig::Clean, s, idle, control_trig(idle), 10.0f);
+  const AirStep b = step_air(p, AeroConfig::Clean, s, braked, control_trig(braked), 10.0f);
+  EXPECT_FLOAT_EQ(b.fuel_kg, a.fuel_kg);
+  EXPECT_FLOAT_EQ(b.thrust_n, a.thrust_n);
+  EXPECT_FLOAT_EQ(b.z_m, a.z_m);
+  EXPECT_LT(b.tas_mps, a.tas_mps - 1.0f);
+  // Beyond full travel the brakes give no more.
+  const Control past{-3.0f, 0, -3 * kDegToRad};
+  EXPECT_FLOAT_EQ(step_air(p, AeroConfig::Clean, s, past, control_trig(past), 10.0f).tas_mps, b.tas_mps);
+}
+
 }  // namespace
 }  // namespace tma

@@ -30,6 +30,7 @@ ApproachProfile profile() {
   ApproachProfile p;
   p.decel_m = 12000.0f;
   p.descent_tan = std::tan(1.8f * kDegToRad);
+  p.stretch_descent_tan = p.descent_tan;  // no speed brakes
   return p;
 }
 
@@ -62,13 +63,31 @@ TEST(PathStretch, AHighArrivalGetsTheShortestStretchThatLosesTheHeight) {
   for (RunwayPoint at : {RunwayPoint{0.0f, 8000.0f}, RunwayPoint{-20000.0f, -15000.0f}, RunwayPoint{10000.0f, 20000.0f}}) {
     const real z = profile_height_m(p, distance_with(f, at, 0.0f)) + 600.0f;
     const real e = join_extension_m(at, kOutboundRad, z, 128.6f, p, f, kLimitM);
-    const real needed = profile_distance_at_height_m(p, z - f.stretch_tolerance_m);
+    const real needed = shortest_distance_from_height_m(p, z - f.stretch_tolerance_m);
     ASSERT_GT(e, 0.0f) << at.x_m << " " << at.y_m;
     EXPECT_GE(distance_with(f, at, e), needed) << at.x_m << " " << at.y_m;
     EXPECT_LT(distance_with(f, at, e - f.stretch_step_m), needed) << at.x_m << " " << at.y_m;
     // Higher still: a longer stretch, never a shorter one.
     EXPECT_GE(join_extension_m(at, kOutboundRad, z + 300.0f, 128.6f, p, f, kLimitM), e) << at.x_m << " " << at.y_m;
   }
+}
+
+// Where the speed brakes may steepen the descent (stretch_descent_tan), the path needs less
+// stretching for the same height: a shorter extension, none for a small excess.
+TEST(PathStretch, SpeedBrakesShortenTheStretch) {
+  const FlowFieldSettings f = stretching();
+  const ApproachProfile clean = profile();
+  ApproachProfile braked = clean;
+  braked.stretch_descent_tan = std::tan(2.7f * kDegToRad);
+  const RunwayPoint behind{-20000.0f, -15000.0f};
+  const real z = profile_height_m(clean, distance_with(f, behind, 0.0f));
+  for (real excess : {300.0f, 900.0f}) {
+    const real e_clean = join_extension_m(behind, kOutboundRad, z + excess, 128.6f, clean, f, kLimitM);
+    const real e_braked = join_extension_m(behind, kOutboundRad, z + excess, 128.6f, braked, f, kLimitM);
+    ASSERT_GT(e_clean, 0.0f) << excess;
+    EXPECT_LT(e_braked, e_clean) << excess;
+  }
+  EXPECT_EQ(join_extension_m(behind, kOutboundRad, z + 300.0f, 128.6f, braked, f, kLimitM), 0.0f);
 }
 
 TEST(PathStretch, TheAnswerDoesNotDependOnTheExtensionTheSettingsCarry) {

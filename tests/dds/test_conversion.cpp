@@ -200,6 +200,24 @@ TEST(DdsAdvisoryConversion, RoundTripIsExactAndNextIsTheFirstStep) {
   EXPECT_EQ(b.performance_type, "A320");
 }
 
+// A throttle below 0 is the speed brakes at idle (core Control): on the wire the throttle
+// stays in its [0, 1] and the brakes have their own field; the round trip restores the one
+// number exactly.
+TEST(DdsAdvisoryConversion, SpeedBrakesTravelInTheirOwnField) {
+  AdvisoryMessage a = sample_advisory(3);
+  a.trajectory[1].control.throttle = -0.375f;
+  a.trajectory[2].control.throttle = -1.0f;
+  const tma_idl::Advisory s = to_idl(a);
+  EXPECT_EQ(s.next().speed_brake(), 0.0);
+  EXPECT_EQ(s.trajectory()[1].control().throttle(), 0.0);
+  EXPECT_EQ(s.trajectory()[1].control().speed_brake(), 0.375);
+  EXPECT_EQ(s.trajectory()[2].control().speed_brake(), 1.0);
+  const AdvisoryMessage b = from_idl(s);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(b.trajectory[k].control.throttle, a.trajectory[k].control.throttle) << k;
+  }
+}
+
 TEST(DdsAdvisoryConversion, TrajectoryBeyondThirtyTwoStepsIsReported) {
   EXPECT_EQ(check_bounds(sample_advisory(32)), "");
   const std::string why = check_bounds(sample_advisory(33));

@@ -35,6 +35,7 @@ void read_envelope(ConfigNode n, EnvelopeLimits& e) {
   read_deg(n, "climb_change_max_deg", e.climb_change_max_rad, 0, 20);
   read_deg(n, "bank_change_max_deg", e.bank_change_max_rad, 0, 90);
   read_real(n, "throttle_change_max", e.throttle_change_max, 0, 1);
+  read_real(n, "arrival_speed_brake_max", e.arrival_speed_brake_max, 0, 1);
   n.finish();
   if (e.z_min_m >= e.z_max_m) throw ConfigError(n.file(), n.key_path("altitude_min_m"), "must be below altitude_max_m");
   if (e.tas_min_mps >= e.tas_max_mps) throw ConfigError(n.file(), n.key_path("tas_min_mps"), "must be below tas_max_mps");

@@ -18,15 +18,18 @@ double unit_interval(double v) { return v >= 0.0 ? std::min(v, 1.0) : 0.0; }
 
 tma_idl::PlanControl to_idl_control(const Control& c, double thrust_n) {
   tma_idl::PlanControl p;
-  p.throttle(unit_interval(c.throttle));
+  p.throttle(unit_interval(engine_throttle(c)));
   p.thrust_n(thrust_n);
   p.bank_rad(c.bank_rad);
   p.climb_rad(c.climb_rad);
+  p.speed_brake(unit_interval(speed_brake_deployed(c)));
   return p;
 }
 
+/// The core's one-number form (Control: a throttle below 0 is the speed brakes at idle).
 Control from_idl_control(const tma_idl::PlanControl& p) {
-  return Control{to_real(p.throttle()), to_real(p.bank_rad()), to_real(p.climb_rad())};
+  const double throttle = p.speed_brake() > 0.0 ? -unit_interval(p.speed_brake()) : p.throttle();
+  return Control{to_real(throttle), to_real(p.bank_rad()), to_real(p.climb_rad())};
 }
 
 tma_idl::PlanSource to_idl_source(PlanSource s) {

@@ -56,7 +56,8 @@ nlohmann::json plan_json(const std::vector<PlanStep>& plan) {
                      {"alt_ft", std::round(p.state.z_m * kMToFt)},
                      {"tas_kt", std::round(p.state.tas_mps * kMpsToKt)},
                      {"hdg_deg", std::round(chi_to_compass_deg(p.state.chi_rad))},
-                     {"throttle", std::round(p.control.throttle * 1000.0) / 1000.0},
+                     {"throttle", std::round(engine_throttle(p.control) * 1000.0) / 1000.0},
+                     {"speed_brake", std::round(speed_brake_deployed(p.control) * 100.0) / 100.0},
                      {"bank_deg", std::round(p.control.bank_rad * kRadToDeg * 10.0) / 10.0},
                      {"climb_deg", std::round(p.control.climb_rad * kRadToDeg * 100.0) / 100.0}});
   }

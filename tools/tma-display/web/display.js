@@ -132,12 +132,18 @@
     return ft >= 6000 ? `FL${String(Math.round(ft / 100)).padStart(3, "0")}` : `A${Math.round(ft / 100) * 100}`;
   }
 
+  // A plan step's engines: the throttle, or the speed brakes' share when they are out (at idle).
+  function throttleText(p) {
+    return p.speed_brake > 0 ? `SB ${Math.round(p.speed_brake * 100)}%` : p.throttle.toFixed(2);
+  }
+
   function dataBlock(a) {
     const lines = [`${a.callsign} ${a.type}`, `${altitudeText(a.alt_ft)} ${a.gs_kt}kt`];
     if (a.advice) {
       const v = a.advice;
       const vs = v.vs_fpm >= 0 ? `+${v.vs_fpm}` : `${v.vs_fpm}`;
-      lines.push(`>H${String(v.hdg_deg).padStart(3, "0")} ${altitudeText(v.alt_ft)} ${v.speed_kt}kt ${vs}fpm`);
+      const brakes = v.plan && v.plan.length && v.plan[0].speed_brake > 0 ? " SPD BRK" : "";
+      lines.push(`>H${String(v.hdg_deg).padStart(3, "0")} ${altitudeText(v.alt_ft)} ${v.speed_kt}kt ${vs}fpm${brakes}`);
     }
     const flags = flagList(a);
     if (flags.length) lines.push(flags.join(" "));
@@ -295,7 +301,7 @@
                 `(${esc(v.plan_source)}, ${v.iterations} iterations, model ${esc(v.performance_type)})</div>`);
       rows.push("<table><tr><th>t s</th><th>alt ft</th><th>kt</th><th>hdg</th><th>thr</th><th>bank</th><th>climb</th></tr>" +
         v.plan.map((p) => `<tr><td>${p.t_s.toFixed(0)}</td><td>${p.alt_ft}</td><td>${p.tas_kt}</td><td>${p.hdg_deg}</td>` +
-          `<td>${p.throttle.toFixed(2)}</td><td>${p.bank_deg}</td><td>${p.climb_deg}</td></tr>`).join("") + "</table>");
+          `<td>${throttleText(p)}</td><td>${p.bank_deg}</td><td>${p.climb_deg}</td></tr>`).join("") + "</table>");
       rows.push("<div>costs: " + Object.entries(v.costs).filter(([, c]) => c !== 0)
         .map(([k, c]) => `${esc(k)} ${Number(c).toPrecision(3)}`).join(", ") + "</div>");
     }
