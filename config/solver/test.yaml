@@ -48,13 +48,15 @@ model:
     # 46 (Gatwick). No smoothness weight: taken from bearing and speed, the head-on pair
     # turned away round the airport (the rate limits above smooth them).
     departure: {bearing: 0.3, fuel: 0.1, altitude: 0.25, speed: 0.2, progress: 0.15}
-  # Departures: not yet the fuel term net of energy (departure_fuel: {net_of_energy: true},
-  # on in cpu.yaml, shadow.yaml and report_flyable.yaml): with it these departures climb
-  # (tests/closed_loop), but the mixed scenario lost separation on 1 seed of 10 (two
-  # arrivals at ARR07's entry, both without a feasible plan), where without it none did.
+  # Departures: the fuel term net of energy (costs/departure_energy.hpp), as in cpu.yaml,
+  # shadow.yaml and report_flyable.yaml. Without it they flew level (SPEC E3's fuel term
+  # outbid the altitude term; SFO departures left the TMA 1-3 km up against 4-7 recorded).
+  # Before the arrivals had speed brakes, the mixed scenario lost separation on 1 seed of 10
+  # with it (two arrivals at ARR07's entry); with them, none on 10 seeds.
   # A speed error of 25 m/s scores 0 (SPEC E8's 50 let arrivals keep 250 kt too long and
   # meet the gate too fast).
   scales: {speed_mps: 25}
+  departure_fuel: {net_of_energy: true}
   # Plans sat at exactly 3 NM and the plant's own wind closed the gap now and then (one
   # loss in 10 seeds of the mixed scenario); a 0.25 NM planning buffer removed it and saved
   # fuel. The plant and every report measure the 3 NM minimum itself.

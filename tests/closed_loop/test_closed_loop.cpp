@@ -7,11 +7,8 @@
 
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <ostream>
 #include <string>
-
-#include <yaml-cpp/yaml.h>
 
 #include "core/flight_quality.hpp"
 #include "sim_run.hpp"
@@ -111,24 +108,12 @@ TEST(ClosedLoop, HighArrivalsLoseTheHeightOnAStretchedPathNotInLoops) {
 }
 
 // The report's 12 single departures with the fuel term net of energy (costs/
-// departure_energy.hpp; test.yaml otherwise): each climbs at least 70 % of the height its
+// departure_energy.hpp, on in test.yaml): each climbs at least 70 % of the height its
 // full-thrust reference gains before it leaves the TMA, on at most 1.15 times the
 // reference's fuel. With SPEC E3's fuel term alone they flew level and left at 870-1,490 m,
 // 23-52 % of it (measured).
 TEST(ClosedLoop, DeparturesClimbWithTheFuelTermNetOfEnergy) {
-  YAML::Node solver = YAML::LoadFile(config_path("solver/test.yaml"));
-  solver["model"]["departure_fuel"]["net_of_energy"] = true;
-  const std::string path = ::testing::TempDir() + "net_of_energy.yaml";
-  {
-    std::ofstream f(path);
-    f << solver;
-  }
-  SimOptions o;
-  o.scenario_path = config_path("scenarios/report_departures.yaml");
-  o.solver_path = path;
-  o.threads = 2;
-  o.write_files = false;
-  const SimResult r = simulate(o, nullptr);
+  const SimResult r = run("report_departures.yaml");
   ASSERT_EQ(r.aircraft.size(), 12u);
   for (const AircraftResult& a : r.aircraft) {
     ASSERT_EQ(a.outcome, Outcome::Exited) << a.id << " " << a.failure;

@@ -39,7 +39,7 @@ TEST(GpuModel, EveryModelFunctionMatchesTheCpu) {
   std::vector<gpu_test::ProbeInput> in(20000);
   for (auto& x : in) {
     x.state = AircraftState{U(-40000, 40000), U(-40000, 40000), U(150, 11000), U(70, 180), U(-3.14f, 3.14f), U(45000, 78000)};
-    x.control = Control{U(0, 1), U(-0.43f, 0.43f), U(-0.1f, 0.17f)};
+    x.control = Control{U(-1, 1), U(-0.43f, 0.43f), U(-0.1f, 0.17f)};  // below 0: speed brakes
     x.wind = Wind{U(-20, 20), U(-20, 20)};
     x.desired_bearing_rad = U(-3.14f, 3.14f);
   }
@@ -90,6 +90,7 @@ ModelSettings flyable_model() {
   m.envelope.climb_change_max_rad = 1.0f * kDegToRad;
   m.envelope.bank_change_max_rad = 10.0f * kDegToRad;
   m.envelope.throttle_change_max = 0.3f;
+  m.envelope.arrival_speed_brake_max = 1.0f;  // arrivals may plan with the speed brakes
   m.arrival_weights = ArrivalWeights{0.25f, 0.25f, 0.10f, 0.15f, 0.15f, 0.10f};
   m.departure_weights = DepartureWeights{0.30f, 0.10f, 0.25f, 0.15f, 0.10f, 0.10f};
   m.scales.speed_mps = 25;
