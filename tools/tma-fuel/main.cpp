@@ -29,6 +29,11 @@ struct Row {
   std::size_t samples = 0;
   double mass_kg = 0, f1_kg = 0, f2_kg = 0, f3_kg = 0, wind_rms_mps = 0;
   int rejected1 = 0, rejected2 = 0, rejected3 = 0;
+  /// Steps of estimates 1 and 2 whose required thrust was above the model's maximum: there
+  /// the estimate counts the maximum's fuel, less than the flight flown took (a recorded
+  /// climb steeper than the model's full thrust gives at the assumed mass).
+  int above_max1 = 0, above_max2 = 0;
+  std::size_t steps1 = 0, steps2 = 0;
 };
 
 double median_interval_s(const std::vector<RecordedSample>& s) {
@@ -75,16 +80,22 @@ int run(const tools::FuelOptions& o) {
     r.rejected1 = e1.rejected_steps;
     r.rejected2 = e2.rejected_steps;
     r.rejected3 = e3.rejected_steps;
+    r.above_max1 = e1.above_max;
+    r.above_max2 = e2.above_max;
+    r.steps1 = e1.steps.size();
+    r.steps2 = e2.steps.size();
     rows.push_back(r);
   }
 
-  std::printf("%-38s %-5s %-6s %-9s %5s %8s %8s %8s %8s %7s %s\n", "flight", "type", "model", "role", "pts",
-              "mass kg", "F1 kg", "F2 kg", "F3 kg", "F1 |w|", "rejected 1/2/3");
+  std::printf("%-38s %-5s %-6s %-9s %5s %8s %8s %8s %8s %7s %-14s %s\n", "flight", "type", "model", "role", "pts",
+              "mass kg", "F1 kg", "F2 kg", "F3 kg", "F1 |w|", "rejected 1/2/3", "above max thrust 1/2");
   double t1 = 0, t2 = 0, t3 = 0;
   for (const Row& r : rows) {
-    std::printf("%-38s %-5s %-6s %-9s %5zu %8.0f %8.1f %8.1f %8.1f %5.1f m/s %d/%d/%d\n", r.flight.c_str(),
-                r.type.c_str(), r.model_type.c_str(), r.role.c_str(), r.samples, r.mass_kg, r.f1_kg, r.f2_kg,
-                r.f3_kg, r.wind_rms_mps, r.rejected1, r.rejected2, r.rejected3);
+    std::printf("%-38s %-5s %-6s %-9s %5zu %8.0f %8.1f %8.1f %8.1f %5.1f m/s %-14s %d/%zu, %d/%zu\n",
+                r.flight.c_str(), r.type.c_str(), r.model_type.c_str(), r.role.c_str(), r.samples, r.mass_kg,
+                r.f1_kg, r.f2_kg, r.f3_kg, r.wind_rms_mps,
+                (std::to_string(r.rejected1) + "/" + std::to_string(r.rejected2) + "/" + std::to_string(r.rejected3)).c_str(),
+                r.above_max1, r.steps1, r.above_max2, r.steps2);
     t1 += r.f1_kg;
     t2 += r.f2_kg;
     t3 += r.f3_kg;
@@ -107,11 +118,12 @@ int run(const tools::FuelOptions& o) {
     std::ofstream out(o.csv_out);
     if (!out) throw std::runtime_error(o.csv_out.string() + ": cannot write");
     out << "flight_id,icao_type,model_type,role,samples,start_mass_kg,f1_kg,f2_kg,f3_kg,f1_wind_rms_mps,"
-           "rejected_f1,rejected_f2,rejected_f3\n";
+           "rejected_f1,rejected_f2,rejected_f3,f1_above_max_steps,f1_steps,f2_above_max_steps,f2_steps\n";
     for (const Row& r : rows) {
       out << r.flight << ',' << r.type << ',' << r.model_type << ',' << r.role << ',' << r.samples << ',' << r.mass_kg
           << ',' << r.f1_kg << ',' << r.f2_kg << ',' << r.f3_kg << ',' << r.wind_rms_mps << ',' << r.rejected1 << ','
-          << r.rejected2 << ',' << r.rejected3 << '\n';
+          << r.rejected2 << ',' << r.rejected3 << ',' << r.above_max1 << ',' << r.steps1 << ',' << r.above_max2 << ','
+          << r.steps2 << '\n';
     }
     std::printf("wrote %s\n", o.csv_out.string().c_str());
   }
