@@ -65,18 +65,34 @@ TEST(DisplayBrowser, MixedScenarioAircraftAndStatusFollowTheRun) {
   EXPECT_EQ(check("mixed", "mixed.yaml", "mixed", "--rate 100 --watch-s 10 --min-updates 40 --shot-min-aircraft 8"), 0);
 }
 
+/// Runs a live check (tma-advisord, tma-plant and tma-display over DDS) on its own domain.
+int check_live(const std::string& script, int domain, const std::string& out) {
+  const std::string cmd = "node '" + kSource + "/tests/display/browser/" + script + "' --display '" +
+                          std::string(TMA_DISPLAY_BIN) + "' --advisord '" + std::string(TMA_ADVISORD_BIN) +
+                          "' --plant '" + std::string(TMA_PLANT_BIN) + "' --source '" + kSource +
+                          "' --domain " + std::to_string(domain) + " --chromium '" + chromium_path() + "' --out '" +
+                          std::string(TMA_BROWSER_OUT) + "/" + out + "' 2>&1";
+  std::cout << cmd << std::endl;
+  return std::system(cmd.c_str());
+}
+
 TEST(DisplayBrowser, LiveServiceAndPlantOverDdsWithAServiceRestart) {
   const std::string why = missing_tool();
   if (!why.empty()) GTEST_SKIP() << "browser test skipped: " << why;
   if (!playwright_installed()) FAIL() << kNoPlaywright;
   // tma-advisord and tma-plant on DDS domain 142 (config/service/test, short mixed scenario,
   // 20x), the service killed and started again mid-run (check_live.mjs says what it checks).
-  const std::string cmd = "node '" + kSource + "/tests/display/browser/check_live.mjs' --display '" +
-                          std::string(TMA_DISPLAY_BIN) + "' --advisord '" + std::string(TMA_ADVISORD_BIN) +
-                          "' --plant '" + std::string(TMA_PLANT_BIN) + "' --source '" + kSource + "' --domain 142" +
-                          " --chromium '" + chromium_path() + "' --out '" + std::string(TMA_BROWSER_OUT) + "/live' 2>&1";
-  std::cout << cmd << std::endl;
-  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(check_live("check_live.mjs", 142, "live"), 0);
+}
+
+TEST(DisplayBrowser, LiveDataBlocksShowThePlantsAdvisoriesAndTheServicesConflictIsDrawn) {
+  const std::string why = missing_tool();
+  if (!why.empty()) GTEST_SKIP() << "browser test skipped: " << why;
+  if (!playwright_installed()) FAIL() << kNoPlaywright;
+  // The head-on pair 8 km apart on DDS domain 150 (config/service/test/head_on.yaml, 20x):
+  // the service's predicted conflict drawn between them, and every data block shown against
+  // the advisory the plant flew by at that update (check_live_advice.mjs).
+  EXPECT_EQ(check_live("check_live_advice.mjs", 150, "live_advice"), 0);
 }
 
 }  // namespace

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   app.add_option("--frames-topic", o.topics.frames)->capture_default_str();
   app.add_option("--advisories-topic", o.topics.advisories)->capture_default_str();
   app.add_option("--status-topic", o.topics.status)->capture_default_str();
-  app.add_option("--out", out_dir, "folder for results.json and trajectory.csv (none when empty)");
+  app.add_option("--out", out_dir, "folder for results.json, trajectory.csv and advisories.csv (none when empty)");
   app.add_flag("--quiet", o.quiet, "no per-step lines");
   CLI11_PARSE(app, argc, argv);
 
@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(out_dir);
       output::write_results_json((std::filesystem::path(out_dir) / "results.json").string(), info, run.result);
       output::write_trajectory_csv((std::filesystem::path(out_dir) / "trajectory.csv").string(), run.result);
+      plant::write_advisories_csv((std::filesystem::path(out_dir) / "advisories.csv").string(), run.advisories);
     }
     output::print_summary(std::cout, info, run.result);
     std::cout << "trajectory digest " << trajectory_digest_hex(run.result.trajectory) << std::endl;

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <random>
+#include <stdexcept>
 
 #include "adapters/geodesy/local_frame.hpp"
 #include "advisory_inbox.hpp"
@@ -61,6 +63,19 @@ std::string step_line(int step, int active, int losses, int unadvised, const std
 }
 
 }  // namespace
+
+void write_advisories_csv(const std::string& path, const std::vector<FlownAdvisory>& advisories) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  f << "step,time_s,id,update,heading_deg,altitude_ft,speed_kt,vertical_rate_fpm,fallback,no_feasible_plan,"
+       "predicted_conflict\n";
+  for (const FlownAdvisory& a : advisories) {
+    f << fmt::format("{},{:.1f},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:d},{:d},{:d}\n", a.step, a.time_s, a.id, a.update,
+                     a.terms.heading_deg, a.terms.altitude_ft, a.terms.speed_kt, a.terms.vertical_rate_fpm,
+                     a.flags.fallback, a.flags.no_feasible_plan, a.flags.predicted_conflict);
+  }
+  if (!f) throw std::runtime_error("failed writing " + path);
+}
 
 PlantRunResult run_plant(const PlantSetup& setup, const PlantRunOptions& o, service::StopSignal& stop,
                          std::ostream& out) {
@@ -140,6 +155,7 @@ PlantRunResult run_plant(const PlantSetup& setup, const PlantRunOptions& o, serv
       std::optional<Control> c;
       if (a && (!o.lockstep || a->update == f.frame)) c = control_at(*a, time_s);
       if (!c) ++unadvised;
+      else run.advisories.push_back({step, time_s, sc.aircraft[i].id, a->update, a->terms, a->flags});
       controls.push_back(c ? AppliedControl{*c, a->flags.no_feasible_plan} : AppliedControl{plant_hold_control(), false});
       last_climb[i] = controls.back().control.climb_rad;
     }

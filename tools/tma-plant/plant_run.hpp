@@ -12,7 +12,9 @@
 #include <cstdint>
 #include <ostream>
 #include <string>
+#include <vector>
 
+#include "adapters/dds/messages.hpp"
 #include "core/plant_result.hpp"
 #include "plant_setup.hpp"
 #include "service/service_config.hpp"
@@ -31,14 +33,29 @@ struct PlantRunOptions {
   bool quiet = false;               ///< no per-step lines
 };
 
+/// The advisory an aircraft flew one step by, as the plant received it (advisories.csv):
+/// what a controller display should have shown for that aircraft at that update.
+struct FlownAdvisory {
+  int step = 0;
+  double time_s = 0;             ///< the step's start
+  std::string id;
+  std::uint32_t update = 0;      ///< the service's update that advised it
+  dds::ControllerTerms terms;
+  dds::AdvisoryFlags flags;
+};
+
 struct PlantRunResult {
   SimResult result;
+  std::vector<FlownAdvisory> advisories;  ///< one an aircraft-step flown by an advisory
   int unadvised_steps = 0;   ///< aircraft-steps flown on "hold" for want of an advisory
   int timeouts = 0;          ///< lockstep: updates whose advisories did not all come in time
   bool service_found = true;
   bool stopped = false;      ///< by SIGINT/SIGTERM
   std::string service_backend;  ///< as the service's status said
 };
+
+/// Writes `advisories` as CSV: step, time_s, id, update, the controller terms and flags.
+void write_advisories_csv(const std::string& path, const std::vector<FlownAdvisory>& advisories);
 
 PlantRunResult run_plant(const PlantSetup& setup, const PlantRunOptions& options, service::StopSignal& stop,
                          std::ostream& out);

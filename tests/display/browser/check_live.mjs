@@ -10,58 +10,25 @@
 //    (its trajectory.csv at that time);
 //  - the display process's CPU time over the run (reported; the issue asks < 5 % of a core).
 // Exit 0 when all hold, 1 with the reasons, 2 on a setup error. Run by test_display_browser.
-import { spawn } from "node:child_process";
-import { mkdirSync, readFileSync, openSync } from "node:fs";
+import { readFileSync } from "node:fs";
 import path from "node:path";
 import { chromium } from "playwright-core";
+import { Children, cpuSeconds, displayUrl, parseArgs, sleep, waitFor } from "./live_common.mjs";
 
-const a = { chromium: process.env.TMA_CHROMIUM || "/usr/bin/chromium", domain: "142" };
-for (let i = 2; i < process.argv.length; i += 2) a[process.argv[i].replace(/^--/, "").replace(/-/g, "_")] = process.argv[i + 1];
-for (const need of ["display", "advisord", "plant", "source", "out"]) {
-  if (!a[need]) { console.error(`check_live: --${need} is required`); process.exit(2); }
-}
-mkdirSync(a.out, { recursive: true });
+const a = parseArgs("check_live", { domain: "142" }, ["display", "advisord", "plant", "source", "out"]);
 const cfg = path.join(a.source, "config/service/test/advisord.yaml");
 const scenario = path.join(a.source, "config/service/test/short_mixed.yaml");
 const INTERVAL_MS = 500;  // 10 s at 20x (config/service/test/advisord.yaml)
 const STEP_S = 10;        // the model's update interval (config/service/test/solver.yaml)
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-const children = [];
-
-function start(name, exe, args) {
-  const log = openSync(path.join(a.out, `${name}.log`), "w");
-  const p = spawn(exe, args, { stdio: ["ignore", log, log] });
-  children.push(p);
-  return p;
-}
+const children = new Children(a.out);
+const start = (name, exe, args) => children.start(name, exe, args);
 const startAdvisord = (n) => start(`advisord${n}`, a.advisord, [cfg, "--domain", a.domain, "--threads", "1"]);
-
-function cpuSeconds(pid) {  // utime + stime of /proc/PID/stat, in clock ticks of 1/100 s
-  const f = readFileSync(`/proc/${pid}/stat`, "utf8").split(") ")[1].split(" ");
-  return (Number(f[11]) + Number(f[12])) / 100;
-}
-
-async function waitFor(page, fn, timeoutMs, what) {
-  const t0 = Date.now();
-  while (Date.now() - t0 < timeoutMs) {
-    const s = await page.evaluate(() => window.tmaDisplay.snapshot());
-    if (fn(s)) return { s, ms: Date.now() - t0 };
-    await sleep(20);
-  }
-  throw new Error(`timed out after ${timeoutMs} ms waiting for ${what}`);
-}
 
 async function main() {
   const failures = [];
   const t0 = Date.now();
   const display = start("display", a.display, ["--service", cfg, "--domain", a.domain, "--listen", "127.0.0.1:0"]);
-  let url = null;
-  for (let i = 0; i < 100 && !url; ++i) {
-    await sleep(100);
-    const m = /serving (http:\/\/\S+)/.exec(readFileSync(path.join(a.out, "display.log"), "utf8"));
-    if (m) url = m[1];
-  }
-  if (!url) throw new Error("tma-display printed no URL in 10 s (see display.log)");
+  const url = await displayUrl(a.out);
   const cpu0 = cpuSeconds(display.pid), wall0 = Date.now();
   let advisord = startAdvisord(1);
   const plant = start("plant", a.plant, [scenario, "--domain", a.domain, "--rate", "20", "--quiet",
@@ -124,19 +91,7 @@ async function main() {
     await browser.close();
   }
   const cpuShare = (cpuSeconds(display.pid) - cpu0) / ((Date.now() - wall0) / 1000);
-  // Stop what still runs, as a person would (SIGINT); each must be gone within 5 s.
-  const stopping = children.filter((p) => p.exitCode === null && p.signalCode === null);
-  await Promise.all(stopping.map(async (p) => {
-    const t = Date.now();
-    const exited = new Promise((r) => p.on("exit", r));
-    p.kill("SIGINT");
-    if ((await Promise.race([exited.then(() => "ok"), sleep(5000).then(() => "late")])) === "late") {
-      failures.push(`${path.basename(p.spawnfile)} (pid ${p.pid}) did not stop within 5 s of SIGINT`);
-      p.kill("SIGKILL");
-    } else {
-      console.log(`check_live: ${path.basename(p.spawnfile)} stopped ${Date.now() - t} ms after SIGINT`);
-    }
-  }));
+  await children.stop(failures, "check_live");
 
   // The plant's own record against what the page drew. A trajectory.csv row is the state
   // after flying its step (time = step * dt at the step's end), while the plant publishes
@@ -175,7 +130,7 @@ async function main() {
 }
 
 main().catch((e) => {
-  for (const p of children) if (p.exitCode === null) p.kill("SIGKILL");
+  children.kill();
   console.error(`check_live: ${e.stack || e}`);
   process.exit(2);
 });

@@ -26,6 +26,7 @@
     framesReceived: 0,
     framesDrawn: 0,
     drawnUpdate: null,
+    conflictsDrawn: [],        // [{update, a, b}]: the lines each frame drew, when first drawn (tests read it)
     selected: null,
     ended: false,
     connected: false,
@@ -206,7 +207,9 @@
     });
   }
 
+  /** Draws the frame's conflict lines; returns the pairs drawn ([a, b]). */
   function drawConflicts(byId) {
+    const drawn = [];
     ctx.strokeStyle = COLOURS.conflict;
     ctx.fillStyle = COLOURS.conflict;
     ctx.lineWidth = 2.5;
@@ -217,8 +220,10 @@
       ctx.beginPath(); ctx.moveTo(ax, ay); ctx.lineTo(bx, by); ctx.stroke();
       const inS = Math.max(0, Math.round(c.t_s - state.frame.time_s));
       ctx.fillText(`${(c.lateral_m / 1852).toFixed(1)} NM / ${c.vertical_ft} ft in ${inS} s`, (ax + bx) / 2 + 6, (ay + by) / 2 - 6);
+      drawn.push([c.a, c.b]);
     }
     ctx.lineWidth = 1;
+    return drawn;
   }
 
   function draw() {
@@ -228,9 +233,11 @@
     if (f) {
       const byId = new Map(f.aircraft.map((a) => [a.id, a]));
       const conflicted = new Set(f.conflicts.flatMap((c) => [c.a, c.b]));
-      drawConflicts(byId);
+      const lines = drawConflicts(byId);
       for (const a of f.aircraft) drawAircraft(a, conflicted.has(a.id));
       if (state.drawnUpdate !== f.seq) {
+        for (const [a, b] of lines) state.conflictsDrawn.push({ update: window.tmaDisplay.lastUpdate(), a, b });
+        while (state.conflictsDrawn.length > 500) state.conflictsDrawn.shift();
         if (!f.backlog) state.framesDrawn += 1;
         state.drawnUpdate = f.seq;
       }
@@ -428,6 +435,7 @@
     serviceGone,
     framesReceived: () => state.framesReceived,
     framesDrawn: () => state.framesDrawn,
+    conflictsDrawn: () => state.conflictsDrawn.slice(),
     // One consistent look at what is drawn now (the next frame may come between two calls).
     snapshot: () => ({
       update: window.tmaDisplay.lastUpdate(),
@@ -437,6 +445,8 @@
       statusAircraft: state.frame && state.frame.status ? state.frame.status.aircraft : null,
       hasStatus: !!(state.frame && state.frame.status),
       advised: state.frame ? state.frame.aircraft.filter((a) => a.advice).length : 0,
+      // Each aircraft's data block, the lines as drawn (id -> [text, ...]).
+      blocks: Object.fromEntries(state.frame ? state.frame.aircraft.map((a) => [a.id, dataBlock(a)]) : []),
       statusUpdateText: document.getElementById("st-update").textContent,
       serviceGone: serviceGone(),
       framesReceived: state.framesReceived,
