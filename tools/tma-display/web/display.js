@@ -26,7 +26,11 @@
     framesReceived: 0,
     framesDrawn: 0,
     drawnUpdate: null,
-    conflictsDrawn: [],        // [{update, a, b}]: the lines each frame drew, when first drawn (tests read it)
+    conflictsDrawn: [],
+    // How the drawing keeps up (load checks read it): frames and service updates (frames with
+    // a status) drawn, each frame's wait from its event to the end of its first draw, and
+    // each draw's own time, in ms.
+    drawStats: { frames: 0, updates: 0, latencySumMs: 0, latencyMaxMs: 0, draws: 0, drawSumMs: 0, drawMaxMs: 0 },        // [{update, a, b}]: the lines each frame drew, when first drawn (tests read it)
     selected: null,
     ended: false,
     connected: false,
@@ -227,6 +231,7 @@
   }
 
   function draw() {
+    const t0 = performance.now();
     ctx.clearRect(0, 0, plan.clientWidth, plan.clientHeight);
     drawScene();
     const f = state.frame;
@@ -244,6 +249,13 @@
     }
     drawScaleBar();
     drawChart();
+    const d = state.drawStats, t1 = performance.now();
+    d.draws += 1; d.drawSumMs += t1 - t0; d.drawMaxMs = Math.max(d.drawMaxMs, t1 - t0);
+    if (f && !f.backlog && f.receivedMs !== undefined && !f.drawnOnce) {
+      f.drawnOnce = true;
+      d.frames += 1; if (f.status) d.updates += 1;
+      d.latencySumMs += t1 - f.receivedMs; d.latencyMaxMs = Math.max(d.latencyMaxMs, t1 - f.receivedMs);
+    }
   }
 
   function drawChart() {
@@ -351,6 +363,7 @@
     state.frameSeq = (state.frameSeq || 0) + 1;
     f.seq = state.frameSeq;
     f.backlog = !!backlog;
+    f.receivedMs = performance.now();
     const present = new Set();
     for (const a of f.aircraft) {
       present.add(a.id);
@@ -436,6 +449,7 @@
     framesReceived: () => state.framesReceived,
     framesDrawn: () => state.framesDrawn,
     conflictsDrawn: () => state.conflictsDrawn.slice(),
+    drawStats: () => ({ ...state.drawStats }),
     // One consistent look at what is drawn now (the next frame may come between two calls).
     snapshot: () => ({
       update: window.tmaDisplay.lastUpdate(),
