@@ -318,8 +318,9 @@
       const v = a.advice;
       rows.push(`<div>advised: heading ${v.hdg_deg}°, ${altitudeText(v.alt_ft)}, ${v.speed_kt} kt, ${v.vs_fpm} fpm ` +
                 `(${esc(v.plan_source)}, ${v.iterations} iterations, model ${esc(v.performance_type)})</div>`);
-      rows.push("<table><tr><th>t s</th><th>alt ft</th><th>kt</th><th>hdg</th><th>thr</th><th>bank</th><th>climb</th></tr>" +
-        v.plan.map((p) => `<tr><td>${p.t_s.toFixed(0)}</td><td>${p.alt_ft}</td><td>${p.tas_kt}</td><td>${p.hdg_deg}</td>` +
+      // Plan times from the picture's (a replay's clock is UTC seconds since 1970).
+      rows.push("<table><tr><th>+s</th><th>alt ft</th><th>kt</th><th>hdg</th><th>thr</th><th>bank</th><th>climb</th></tr>" +
+        v.plan.map((p) => `<tr><td>${(p.t_s - state.frame.time_s).toFixed(0)}</td><td>${p.alt_ft}</td><td>${p.tas_kt}</td><td>${p.hdg_deg}</td>` +
           `<td>${throttleText(p)}</td><td>${p.bank_deg}</td><td>${p.climb_deg}</td></tr>`).join("") + "</table>");
       rows.push("<div>costs: " + Object.entries(v.costs).filter(([, c]) => c !== 0)
         .map(([k, c]) => `${esc(k)} ${Number(c).toPrecision(3)}`).join(", ") + "</div>");
