@@ -90,6 +90,52 @@ TEST(LiveBook, FramesCarryStatesAdviceStatusAndConflicts) {
   EXPECT_EQ(book.frame(t0).update, 2u);
 }
 
+TEST(LiveBook, AnAdvisoryOrStateAfterItsStatusFrameIsDueAtOnce) {
+  LiveBook book(SeparationMinima{}, 5s, 6, 10);
+  const auto t0 = Clock::now();
+  book.on_state(state("A", 10, -7800), t0);
+  dds::AdvisoryMessage adv;
+  adv.id = "A";
+  adv.update = 1;
+  adv.terms = {90, 10000, 250, 0};
+  book.on_advisory(dds::AdvisoryMessage(adv));
+  EXPECT_FALSE(book.late_arrival());  // before its status: that status's frame takes it
+  book.on_status(status(1, true));
+  DisplayFrame f = book.frame(t0);
+  ASSERT_TRUE(f.aircraft[0].advice);
+  EXPECT_EQ(f.aircraft[0].advice->update, 1u);
+
+  // Update 2: the status overtakes the advisory (two topics, two readers).
+  book.on_status(status(2, true));
+  f = book.frame(t0);
+  EXPECT_EQ(f.aircraft[0].advice->update, 1u);
+  adv.update = 2;
+  adv.terms = {95, 11000, 240, 500};
+  book.on_advisory(dds::AdvisoryMessage(adv));
+  EXPECT_TRUE(book.late_arrival());
+  f = book.frame(t0);
+  EXPECT_FALSE(book.late_arrival());
+  EXPECT_FALSE(f.status);
+  EXPECT_EQ(f.update, 2u);
+  EXPECT_EQ(f.aircraft[0].advice->update, 2u);
+  EXPECT_EQ(f.aircraft[0].advice->heading_deg, 95);
+
+  // The next update's advisory, before its status, is not late.
+  adv.update = 3;
+  book.on_advisory(dds::AdvisoryMessage(adv));
+  EXPECT_FALSE(book.late_arrival());
+
+  // A state of the framed picture's time (20 s, update 2) after its frame is; the next
+  // step's is not.
+  book.on_state(state("B", 30, 9000), t0);
+  EXPECT_FALSE(book.late_arrival());
+  book.on_state(state("C", 20, 5000), t0);
+  EXPECT_TRUE(book.late_arrival());
+  f = book.frame(t0);
+  EXPECT_FALSE(book.late_arrival());
+  EXPECT_EQ(f.aircraft.size(), 3u);
+}
+
 TEST(LiveBook, DisposedAndSilentAircraftLeaveThePicture) {
   LiveBook book(SeparationMinima{}, 5s, 6, 10);
   const auto t0 = Clock::now();

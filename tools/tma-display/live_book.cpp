@@ -8,6 +8,9 @@ namespace tma::display {
 
 namespace {
 
+/// States within half a second of the picture time are of it (sources stamp whole steps).
+constexpr double kSameTimeS = 0.5;
+
 const char* plan_source_name(dds::PlanSource p) {
   switch (p) {
     case dds::PlanSource::Solved: return "solved";
@@ -21,6 +24,7 @@ const char* plan_source_name(dds::PlanSource p) {
 
 Advice advice_of(const dds::AdvisoryMessage& a) {
   Advice v;
+  v.update = a.update;
   v.heading_deg = a.terms.heading_deg;
   v.altitude_ft = a.terms.altitude_ft;
   v.speed_kt = a.terms.speed_kt;
@@ -63,6 +67,7 @@ LiveBook::LiveBook(SeparationMinima minima, Clock::duration forget_after, int ho
 
 void LiveBook::on_state(dds::StateMessage&& s, Clock::time_point now) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (status_framed_ && s.time_s <= last_picture_s_ + kSameTimeS) late_ = true;
   Tracked& t = tracks_[s.id];
   t.states.push_back(std::move(s));
   while (t.states.size() > kStatesKept) t.states.pop_front();
@@ -82,6 +87,7 @@ void LiveBook::on_state_disposed(const std::string& id) {
 void LiveBook::on_advisory(dds::AdvisoryMessage&& a) {
   std::lock_guard<std::mutex> lock(mutex_);
   const std::string id = a.id;
+  if (status_framed_ && a.update <= last_update_) late_ = true;
   advisories_[id] = std::move(a);
 }
 
@@ -103,6 +109,11 @@ bool LiveBook::status_pending() const {
 bool LiveBook::states_changed() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return states_changed_;
+}
+
+bool LiveBook::late_arrival() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return late_;
 }
 
 DisplayAircraft LiveBook::aircraft_view(const Tracked& t, std::size_t index) const {
@@ -143,8 +154,6 @@ DisplayFrame LiveBook::frame(Clock::time_point now) {
       ++it;
     }
   }
-  // States within half a second of the picture time are of it (sources stamp whole steps).
-  constexpr double kSameTimeS = 0.5;
   const bool with_status = pending_status_.has_value();
   const double picture_s = with_status ? pending_status_->picture_time_s : 0.0;
   DisplayFrame f;
@@ -175,12 +184,15 @@ DisplayFrame LiveBook::frame(Clock::time_point now) {
     st.updates_seen = updates_seen_;
     st.deadlines_met = deadlines_met_;
     f.update = last_update_ = pending_status_->update;
+    status_framed_ = true;
+    last_picture_s_ = picture_s;
     f.time_s = picture_s;
     f.status = st;
     pending_status_.reset();
   }
   f.conflicts = find_conflicts(f.aircraft, minima_);
   states_changed_ = false;
+  late_ = false;
   return f;
 }
 

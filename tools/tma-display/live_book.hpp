@@ -35,6 +35,10 @@ class LiveBook {
   bool status_pending() const;
   /// True when a state came since the last frame().
   bool states_changed() const;
+  /// True when an advisory of the last status's update, or a state of its picture time,
+  /// came after that status's frame (states, advisories and status are separate topics,
+  /// from two participants: their order is not kept): a frame now shows it.
+  bool late_arrival() const;
   /// The picture now; takes the pending status (if any) into the frame. With a status,
   /// each aircraft at the status's picture time (the service's picture: those it had a
   /// state of by then, disposed or not since); without, each at its latest state.
@@ -61,6 +65,9 @@ class LiveBook {
   std::map<std::string, dds::AdvisoryMessage> advisories_;
   std::optional<dds::StatusMessage> pending_status_;
   bool states_changed_ = false;
+  bool late_ = false;
+  bool status_framed_ = false;  ///< a frame has taken a status (last_update_, last_picture_s_ are its)
+  double last_picture_s_ = 0;
   std::uint32_t updates_seen_ = 0;
   std::uint32_t deadlines_met_ = 0;
   std::uint32_t last_update_ = 0;

@@ -64,7 +64,7 @@ void run_live(const DisplayOptions& o, EventHub& hub, service::StopSignal& stop)
   auto last_frame = steady_clock::now();
   while (!stop.wait_until(steady_clock::now() + poll)) {
     const auto now = steady_clock::now();
-    const bool due = book.status_pending() || (now - last_frame >= states_only_every);
+    const bool due = book.status_pending() || book.late_arrival() || (now - last_frame >= states_only_every);
     if (!due) continue;
     hub.publish("frame", frame_json(book.frame(now)).dump());
     last_frame = now;

@@ -41,6 +41,7 @@ struct AdviceFlags {
 
 /// The advice for the next interval in controller terms, and the whole plan.
 struct Advice {
+  std::uint32_t update = 0;      ///< the service's update that made it
   double heading_deg = 0;        ///< compass, true
   double altitude_ft = 0;
   double speed_kt = 0;           ///< TAS

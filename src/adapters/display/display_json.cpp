@@ -65,7 +65,8 @@ nlohmann::json plan_json(const std::vector<PlanStep>& plan) {
 }
 
 nlohmann::json advice_json(const Advice& a) {
-  return {{"hdg_deg", std::round(a.heading_deg)},
+  return {{"update", a.update},
+          {"hdg_deg", std::round(a.heading_deg)},
           {"alt_ft", std::round(a.altitude_ft)},
           {"speed_kt", std::round(a.speed_kt)},
           {"vs_fpm", std::round(a.vertical_rate_fpm)},

@@ -13,7 +13,7 @@
 import { readFileSync } from "node:fs";
 import path from "node:path";
 import { chromium } from "playwright-core";
-import { Children, cpuSeconds, displayUrl, parseArgs, sleep, waitFor } from "./live_common.mjs";
+import { Children, cpuSeconds, displayUrl, finish, parseArgs, runCheck, sleep, waitFor } from "./live_common.mjs";
 
 const a = parseArgs("check_live", { domain: "142" }, ["display", "advisord", "plant", "source", "out"]);
 const cfg = path.join(a.source, "config/service/test/advisord.yaml");
@@ -122,15 +122,7 @@ async function main() {
   } catch (e) {
     failures.push(`plant trajectory: ${e.message}`);
   }
-  if (failures.length) {
-    console.error("check_live: FAILED\n  " + failures.slice(0, 20).join("\n  "));
-    process.exit(1);
-  }
-  process.exit(0);  // not waiting for the race's pending timers
+  finish("check_live", failures);
 }
 
-main().catch((e) => {
-  children.kill();
-  console.error(`check_live: ${e.stack || e}`);
-  process.exit(2);
-});
+runCheck("check_live", main, children);

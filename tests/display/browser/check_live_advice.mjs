@@ -6,16 +6,18 @@
 //  - the service predicted the pair's conflict in some update (both advisories flagged
 //    predicted_conflict), and at each such update the page drew the conflict line between
 //    WEST and EAST (the page's log of the lines it drew, window.tmaDisplay.conflictsDrawn);
-//  - at every update the page showed, each aircraft's data block shows the advisory the
-//    plant flew that aircraft by for that update: ">Hhhh FLfff sssktvvvfpm", heading,
-//    altitude, speed and vertical rate as the plant received them, rounded as a controller
-//    reads them; at least half the aircraft-updates shown are compared;
+//  - in every frame the page showed, each aircraft's data block shows the advisory the
+//    plant flew that aircraft by for the advisory's update (the frame says which):
+//    ">Hhhh FLfff sssktvvvfpm", heading, altitude, speed and vertical rate as the plant
+//    received them, rounded as a controller reads them; at least half the blocks shown are
+//    compared, and the page showed the advisory of each update the plant flew by (but the
+//    last, which the page may not get before the plant ends);
 //  - every update received is drawn.
 // Screenshots: conflict_live.png (the first conflict drawn), advice_live.png.
 // Exit 0 when all hold, 1 with the reasons, 2 on a setup error. Run by test_display_browser.
 import path from "node:path";
 import { chromium } from "playwright-core";
-import { Children, cpuSeconds, displayUrl, parseArgs, readCsv, sleep, waitConnected } from "./live_common.mjs";
+import { Children, cpuSeconds, displayUrl, finish, parseArgs, runCheck, readCsv, sleep, waitConnected } from "./live_common.mjs";
 
 const a = parseArgs("check_live_advice", { domain: "150" }, ["display", "advisord", "plant", "source", "out"]);
 const cfg = path.join(a.source, "config/service/test/advisord.yaml");
@@ -41,7 +43,7 @@ async function main() {
   const url = await displayUrl(a.out);
   children.start("advisord", a.advisord, [cfg, "--domain", a.domain, "--threads", "1"]);
   const browser = await chromium.launch({ executablePath: a.chromium, headless: true, args: ["--no-sandbox"] });
-  const shown = [];  // snapshots of frames with a status
+  const shown = [];  // snapshots of the frames the page showed
   let plantCode = null, drawnLog = [], counters = null;
   try {
     const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
@@ -56,7 +58,7 @@ async function main() {
     const until = Date.now() + 60000;
     while (plantCode === null && Date.now() < until) {
       const s = await page.evaluate(() => window.tmaDisplay.snapshot());
-      if (s.hasStatus && !(shown.length && shown[shown.length - 1].update === s.update)) {
+      if (!(shown.length && shown[shown.length - 1].framesReceived === s.framesReceived)) {
         shown.push(s);
         if (shown.length === 8) await page.screenshot({ path: path.join(a.out, "advice_live.png") });
       }
@@ -87,7 +89,7 @@ async function main() {
     if (!byUpdate.has(r.update)) byUpdate.set(r.update, new Map());
     byUpdate.get(r.update).set(r.id, r);
   }
-  const seenUpdates = new Set(shown.map((s) => String(s.update)));
+  const seenUpdates = new Set(shown.filter((s) => s.hasStatus).map((s) => String(s.update)));
 
   // A conflict the service predicted, drawn at each update of it that the page showed.
   const flagged = [...byUpdate.entries()]
@@ -101,35 +103,37 @@ async function main() {
     if (!drawnAt.has(u)) failures.push(`update ${u}: the service predicted the ${PAIR} conflict, the page drew no line`);
   }
 
-  // Each aircraft's data block against the advisory the plant flew it by at that update.
+  // Each aircraft's data block against the advisory of the same update the plant flew it by.
   let compared = 0, blocks = 0;
+  const shownAdvice = new Set();  // "update id" pairs shown
   for (const s of shown) {
     for (const [id, lines] of Object.entries(s.blocks)) {
       blocks += 1;
-      const r = byUpdate.get(String(s.update)) && byUpdate.get(String(s.update)).get(id);
+      const u = s.adviceUpdates[id];
+      if (u === undefined) continue;  // no advisory yet: no advisory line to check
+      shownAdvice.add(`${u} ${id}`);
+      const r = byUpdate.get(String(u)) && byUpdate.get(String(u)).get(id);
       if (!r) continue;  // the plant flew it by another update's advisory (or none)
       compared += 1;
       const want = adviceLine(r);
       const got = lines.find((l) => l.startsWith(">")) || "(no advisory line)";
-      if (!got.startsWith(want)) failures.push(`update ${s.update} ${id}: data block '${got}', the plant flew by '${want}'`);
+      if (!got.startsWith(want)) failures.push(`advisory ${u} ${id}: data block '${got}', the plant flew by '${want}'`);
     }
   }
   if (compared < blocks / 2 || compared === 0) {
-    failures.push(`only ${compared} of ${blocks} data blocks shown have the plant's advisory of that update`);
+    failures.push(`only ${compared} of ${blocks} data blocks shown have an advisory the plant flew by`);
   }
-  console.log(`check_live_advice: ${shown.length} updates shown; conflict predicted at update(s) ${flagged.join(" ") || "none"}, ` +
+  const lastFlown = Math.max(...rows.map((r) => Number(r.update)));
+  const unshown = rows.filter((r) => Number(r.update) < lastFlown && !shownAdvice.has(`${r.update} ${r.id}`));
+  if (unshown.length) {
+    failures.push(`the plant flew by ${unshown.length} advisories the page never showed: ` +
+                  unshown.slice(0, 5).map((r) => `${r.update} ${r.id}`).join(", "));
+  }
+  console.log(`check_live_advice: ${shown.length} frames shown (${seenUpdates.size} with a status); conflict predicted at update(s) ${flagged.join(" ") || "none"}, ` +
               `line drawn at ${[...drawnAt].join(" ") || "none"}; ${compared} of ${blocks} data blocks compared with the ` +
               `plant's advisories; frames received ${counters.framesReceived}, drawn ${counters.framesDrawn}; ` +
               `${((Date.now() - t0) / 1000).toFixed(1)} s`);
-  if (failures.length) {
-    console.error("check_live_advice: FAILED\n  " + failures.slice(0, 20).join("\n  "));
-    process.exit(1);
-  }
-  process.exit(0);
+  finish("check_live_advice", failures);
 }
 
-main().catch((e) => {
-  children.kill();
-  console.error(`check_live_advice: ${e.stack || e}`);
-  process.exit(2);
-});
+runCheck("check_live_advice", main, children);

@@ -87,3 +87,21 @@ export function readCsv(file) {
   const head = lines[0].split(",");
   return lines.slice(1).map((l) => Object.fromEntries(l.split(",").map((v, i) => [head[i], v])));
 }
+
+/** Ends a check: exit 0 when `failures` is empty, else prints them and exits 1 (not waiting for pending timers). */
+export function finish(name, failures) {
+  if (failures.length) {
+    console.error(`${name}: FAILED\n  ` + failures.slice(0, 20).join("\n  "));
+    process.exit(1);
+  }
+  process.exit(0);
+}
+
+/** Runs a check's main; a throw is a setup error: its children killed, exit 2. */
+export function runCheck(name, main, children) {
+  main().catch((e) => {
+    children.kill();
+    console.error(`${name}: ${e.stack || e}`);
+    process.exit(2);
+  });
+}

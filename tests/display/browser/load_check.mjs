@@ -15,7 +15,7 @@
 import { readFileSync } from "node:fs";
 import path from "node:path";
 import { chromium } from "playwright-core";
-import { Children, cpuSeconds, displayUrl, parseArgs, sleep, waitConnected } from "./live_common.mjs";
+import { Children, cpuSeconds, displayUrl, finish, parseArgs, runCheck, sleep, waitConnected } from "./live_common.mjs";
 
 const a = parseArgs("load_check", { domain: "151", rate: "20", max_cpu_pct: "5" },
                     ["display", "advisord", "plant", "source", "out"]);
@@ -77,15 +77,7 @@ async function main() {
   }
   if (maxAircraft < 40 && !a.scenario) failures.push(`at most ${maxAircraft} aircraft drawn (want 40)`);
   if (cpuPct >= Number(a.max_cpu_pct)) failures.push(`display CPU ${cpuPct.toFixed(2)} % of one core (want < ${a.max_cpu_pct} %)`);
-  if (failures.length) {
-    console.error("load_check: FAILED\n  " + failures.join("\n  "));
-    process.exit(1);
-  }
-  process.exit(0);
+  finish("load_check", failures);
 }
 
-main().catch((e) => {
-  children.kill();
-  console.error(`load_check: ${e.stack || e}`);
-  process.exit(2);
-});
+runCheck("load_check", main, children);

@@ -462,6 +462,9 @@
       advised: state.frame ? state.frame.aircraft.filter((a) => a.advice).length : 0,
       // Each aircraft's data block, the lines as drawn (id -> [text, ...]).
       blocks: Object.fromEntries(state.frame ? state.frame.aircraft.map((a) => [a.id, dataBlock(a)]) : []),
+      // The service's update of each advised aircraft's advisory (id -> update).
+      adviceUpdates: Object.fromEntries(state.frame ? state.frame.aircraft.filter((a) => a.advice)
+        .map((a) => [a.id, a.advice.update]) : []),
       statusUpdateText: document.getElementById("st-update").textContent,
       serviceGone: serviceGone(),
       framesReceived: state.framesReceived,
