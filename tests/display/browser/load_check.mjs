@@ -11,7 +11,9 @@
 //  - the display process's CPU time over the plant's run as a share of one core;
 //  - the service's updates, deadlines met and mean solve time, from tma-plant's summary.
 // Exit 0 when every update received was drawn and the CPU share is under --max-cpu-pct
-// (default 5), 1 otherwise, 2 on a setup error. scripts/display-load.sh runs it on a build.
+// (default 5), 1 otherwise, 2 on a setup error. With --shot 1 it saves OUT/forty.png once all
+// 40 are drawn (a screenshot holds the page's rendering: the latencies then count it).
+// scripts/display-load.sh runs it on a build.
 import { readFileSync } from "node:fs";
 import path from "node:path";
 import { chromium } from "playwright-core";
@@ -44,7 +46,7 @@ async function main() {
     while (code === null && Date.now() - wall0 < 300000) {
       const s = await page.evaluate(() => window.tmaDisplay.snapshot());
       maxAircraft = Math.max(maxAircraft, s.aircraft.length);
-      if (!shot && s.aircraft.length >= 40 && s.hasStatus) {
+      if (a.shot === "1" && !shot && s.aircraft.length >= 40 && s.hasStatus) {
         shot = true;
         await page.screenshot({ path: path.join(a.out, "forty.png") });
       }
