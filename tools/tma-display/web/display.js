@@ -26,6 +26,11 @@
     framesReceived: 0,
     framesDrawn: 0,
     drawnUpdate: null,
+    conflictsDrawn: [],
+    // How the drawing keeps up (load checks read it): frames and service updates (frames with
+    // a status) drawn, each frame's wait from its event to the end of its first draw, and
+    // each draw's own time, in ms.
+    drawStats: { frames: 0, updates: 0, latencySumMs: 0, latencyMaxMs: 0, draws: 0, drawSumMs: 0, drawMaxMs: 0 },        // [{update, a, b}]: the lines each frame drew, when first drawn (tests read it)
     selected: null,
     ended: false,
     connected: false,
@@ -206,7 +211,9 @@
     });
   }
 
+  /** Draws the frame's conflict lines; returns the pairs drawn ([a, b]). */
   function drawConflicts(byId) {
+    const drawn = [];
     ctx.strokeStyle = COLOURS.conflict;
     ctx.fillStyle = COLOURS.conflict;
     ctx.lineWidth = 2.5;
@@ -217,26 +224,38 @@
       ctx.beginPath(); ctx.moveTo(ax, ay); ctx.lineTo(bx, by); ctx.stroke();
       const inS = Math.max(0, Math.round(c.t_s - state.frame.time_s));
       ctx.fillText(`${(c.lateral_m / 1852).toFixed(1)} NM / ${c.vertical_ft} ft in ${inS} s`, (ax + bx) / 2 + 6, (ay + by) / 2 - 6);
+      drawn.push([c.a, c.b]);
     }
     ctx.lineWidth = 1;
+    return drawn;
   }
 
   function draw() {
+    const t0 = performance.now();
     ctx.clearRect(0, 0, plan.clientWidth, plan.clientHeight);
     drawScene();
     const f = state.frame;
     if (f) {
       const byId = new Map(f.aircraft.map((a) => [a.id, a]));
       const conflicted = new Set(f.conflicts.flatMap((c) => [c.a, c.b]));
-      drawConflicts(byId);
+      const lines = drawConflicts(byId);
       for (const a of f.aircraft) drawAircraft(a, conflicted.has(a.id));
       if (state.drawnUpdate !== f.seq) {
+        for (const [a, b] of lines) state.conflictsDrawn.push({ update: window.tmaDisplay.lastUpdate(), a, b });
+        while (state.conflictsDrawn.length > 500) state.conflictsDrawn.shift();
         if (!f.backlog) state.framesDrawn += 1;
         state.drawnUpdate = f.seq;
       }
     }
     drawScaleBar();
     drawChart();
+    const d = state.drawStats, t1 = performance.now();
+    d.draws += 1; d.drawSumMs += t1 - t0; d.drawMaxMs = Math.max(d.drawMaxMs, t1 - t0);
+    if (f && !f.backlog && f.receivedMs !== undefined && !f.drawnOnce) {
+      f.drawnOnce = true;
+      d.frames += 1; if (f.status) d.updates += 1;
+      d.latencySumMs += t1 - f.receivedMs; d.latencyMaxMs = Math.max(d.latencyMaxMs, t1 - f.receivedMs);
+    }
   }
 
   function drawChart() {
@@ -299,8 +318,9 @@
       const v = a.advice;
       rows.push(`<div>advised: heading ${v.hdg_deg}°, ${altitudeText(v.alt_ft)}, ${v.speed_kt} kt, ${v.vs_fpm} fpm ` +
                 `(${esc(v.plan_source)}, ${v.iterations} iterations, model ${esc(v.performance_type)})</div>`);
-      rows.push("<table><tr><th>t s</th><th>alt ft</th><th>kt</th><th>hdg</th><th>thr</th><th>bank</th><th>climb</th></tr>" +
-        v.plan.map((p) => `<tr><td>${p.t_s.toFixed(0)}</td><td>${p.alt_ft}</td><td>${p.tas_kt}</td><td>${p.hdg_deg}</td>` +
+      // Plan times from the picture's (a replay's clock is UTC seconds since 1970).
+      rows.push("<table><tr><th>+s</th><th>alt ft</th><th>kt</th><th>hdg</th><th>thr</th><th>bank</th><th>climb</th></tr>" +
+        v.plan.map((p) => `<tr><td>${(p.t_s - state.frame.time_s).toFixed(0)}</td><td>${p.alt_ft}</td><td>${p.tas_kt}</td><td>${p.hdg_deg}</td>` +
           `<td>${throttleText(p)}</td><td>${p.bank_deg}</td><td>${p.climb_deg}</td></tr>`).join("") + "</table>");
       rows.push("<div>costs: " + Object.entries(v.costs).filter(([, c]) => c !== 0)
         .map(([k, c]) => `${esc(k)} ${Number(c).toPrecision(3)}`).join(", ") + "</div>");
@@ -344,6 +364,7 @@
     state.frameSeq = (state.frameSeq || 0) + 1;
     f.seq = state.frameSeq;
     f.backlog = !!backlog;
+    f.receivedMs = performance.now();
     const present = new Set();
     for (const a of f.aircraft) {
       present.add(a.id);
@@ -428,6 +449,8 @@
     serviceGone,
     framesReceived: () => state.framesReceived,
     framesDrawn: () => state.framesDrawn,
+    conflictsDrawn: () => state.conflictsDrawn.slice(),
+    drawStats: () => ({ ...state.drawStats }),
     // One consistent look at what is drawn now (the next frame may come between two calls).
     snapshot: () => ({
       update: window.tmaDisplay.lastUpdate(),
@@ -437,6 +460,11 @@
       statusAircraft: state.frame && state.frame.status ? state.frame.status.aircraft : null,
       hasStatus: !!(state.frame && state.frame.status),
       advised: state.frame ? state.frame.aircraft.filter((a) => a.advice).length : 0,
+      // Each aircraft's data block, the lines as drawn (id -> [text, ...]).
+      blocks: Object.fromEntries(state.frame ? state.frame.aircraft.map((a) => [a.id, dataBlock(a)]) : []),
+      // The service's update of each advised aircraft's advisory (id -> update).
+      adviceUpdates: Object.fromEntries(state.frame ? state.frame.aircraft.filter((a) => a.advice)
+        .map((a) => [a.id, a.advice.update]) : []),
       statusUpdateText: document.getElementById("st-update").textContent,
       serviceGone: serviceGone(),
       framesReceived: state.framesReceived,
