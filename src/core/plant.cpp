@@ -61,6 +61,7 @@ bool Plant::begin_step(int step) {
     r.outcome = Outcome::Flying;
     r.entry_step = step;
     state_[i] = scenario_.aircraft[i].initial;
+    r.fuel_remaining_kg = state_[i].mass_kg - perf_[static_cast<std::size_t>(scenario_.aircraft[i].perf_index)].oew_kg;
   }
   flying_.clear();
   for (std::size_t i = 0; i < n; ++i) {
@@ -111,6 +112,7 @@ int Plant::advance(const std::vector<AppliedControl>& controls) {
     const StepResult sr = step_dynamics(perf, cfg, state_[i], c, w, model_.dt_s);
     state_[i] = sr.next;
     r.fuel_kg += sr.fuel_kg;
+    r.fuel_remaining_kg = state_[i].mass_kg - perf.oew_kg;
     res_.trajectory.push_back(
         TrajectoryRow{step_ + 1, (step_ + 1) * model_.dt_s, a.id, state_[i], c, controls[f].infeasible_plan});
     if (check_state_envelope(model_.envelope, state_[i], perf.oew_kg) != 0) ++r.envelope_violations;

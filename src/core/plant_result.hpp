@@ -25,6 +25,7 @@ struct AircraftResult {
   int release_delay_steps = 0;    ///< departures: steps held for traffic past the scheduled entry
   int finish_step = -1;
   double fuel_kg = 0;
+  double fuel_remaining_kg = 0;   ///< mass above OEW (the model's fuel on board) at the last step flown
   double time_in_tma_s = 0;
   /// Smallest horizontal distance to another flying aircraft while vertically closer than
   /// the vertical minimum (the binding separation); infinity if never that close in height.

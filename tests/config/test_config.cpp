@@ -11,6 +11,7 @@
 #include "adapters/config/airport_config.hpp"
 #include "adapters/config/scenario_config.hpp"
 #include "adapters/config/solver_config.hpp"
+#include "core/entry_states.hpp"
 #include "core/performance.hpp"
 
 namespace tma::config {
@@ -115,6 +116,42 @@ TEST_F(ConfigTest, AnArrivalsEntryAltitudeOverridesItsProfileHeight) {
                                 "  - {id: A, role: arrival, entry_bearing_deg: 90, entry_altitude_m: 50}\n");
   const std::string msg = error_of([&] { load_scenario_config(bad, ModelSettings{}, resolve, lookup); });
   EXPECT_NE(msg.find("aircraft[0].entry_altitude_m"), std::string::npos) << msg;
+}
+
+// The report's low-fuel arrival: entry_fuel_kg sets the entry mass to OEW plus that fuel;
+// more than MTOW less OEW, under 1 kg, or given beside initial.mass_kg is an error.
+TEST_F(ConfigTest, AnArrivalsEntryFuelSetsItsMassAboveOew) {
+  write("ap.yaml", "name: X\nrunways:\n  - {name: '27', threshold_x_m: 0, threshold_y_m: 0, landing_heading_deg: 270}\n");
+  auto resolve = [](const std::string&) { return 0; };
+  const PerformanceParams a320 = a320_performance();
+  auto lookup = [&](int) -> const PerformanceParams& { return a320; };
+  auto load = [&](const std::string& name, const std::string& entry) {
+    return load_scenario_config(write(name, "name: s\nairport: ap.yaml\naircraft:\n  - " + entry + "\n"),
+                                ModelSettings{}, resolve, lookup);
+  };
+  const ScenarioConfig low = load("low.yaml", "{id: A, role: arrival, entry_bearing_deg: 90, entry_fuel_kg: 250}");
+  EXPECT_EQ(low.scenario.aircraft.at(0).initial.mass_kg, a320.oew_kg + 250.0f);
+  const ScenarioConfig plain = load("plain.yaml", "{id: A, role: arrival, entry_bearing_deg: 90}");
+  EXPECT_EQ(plain.scenario.aircraft.at(0).initial.mass_kg, arrival_mass_kg(a320));
+  const ScenarioConfig dep = load("dep.yaml", "{id: D, role: departure, desired_bearing_deg: 0, entry_fuel_kg: 9000}");
+  EXPECT_EQ(dep.scenario.aircraft.at(0).initial.mass_kg, a320.oew_kg + 9000.0f);
+
+  const std::string too_much =
+      error_of([&] { load("much.yaml", "{id: A, role: arrival, entry_bearing_deg: 90, entry_fuel_kg: 40000}"); });
+  EXPECT_NE(too_much.find("aircraft[0].entry_fuel_kg"), std::string::npos) << too_much;
+  EXPECT_NE(too_much.find("MTOW less OEW (" + std::to_string(static_cast<long long>(a320.mtow_kg - a320.oew_kg)) +
+                          " kg)"),
+            std::string::npos)
+      << too_much;
+  const std::string none =
+      error_of([&] { load("none.yaml", "{id: A, role: arrival, entry_bearing_deg: 90, entry_fuel_kg: 0}"); });
+  EXPECT_NE(none.find("aircraft[0].entry_fuel_kg"), std::string::npos) << none;
+  const std::string twice = error_of([&] {
+    load("twice.yaml",
+         "{id: A, role: arrival, entry_fuel_kg: 300, initial: {x_m: 20000, y_m: 0, z_m: 1500, tas_mps: 120, "
+         "heading_deg: 270, mass_kg: 60000}}");
+  });
+  EXPECT_NE(twice.find("give the entry mass once"), std::string::npos) << twice;
 }
 
 TEST_F(ConfigTest, ScenarioAircraftErrorsNameTheListEntry) {

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   app.add_option("--threads", opt.threads, "CPU worker threads, 0 = all")->check(CLI::Range(0, 1024));
   app.add_option("--backend", opt.backend, "auto | cpu | cuda (overrides the profile)")
       ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
+  app.add_option("--first", opt.first_aircraft, "fly only the scenario's first N aircraft (a short version)")
+      ->check(CLI::Range(1, 100000));
   app.add_flag("--quiet", opt.quiet, "no per-update lines");
   bool list_types = false;
   app.add_flag("--list-types", list_types,

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <memory>
+#include <stdexcept>
 
 #include "adapters/config/scenario_config.hpp"
 #include "adapters/config/solver_config.hpp"
@@ -79,6 +80,11 @@ LoadedRun load_run(const SimOptions& o) {
   const config::ScenarioConfig first = config::load_scenario_config(o.scenario_path, ModelSettings{}, resolve, lookup);
   run.solver = solver_config(o, first.solver_path);
   run.scenario = config::load_scenario_config(o.scenario_path, run.solver.model, resolve, lookup);
+  std::vector<ScenarioAircraft>& aircraft = run.scenario.scenario.aircraft;
+  if (o.first_aircraft) {
+    if (*o.first_aircraft < 1) throw std::invalid_argument("first_aircraft must be at least 1");
+    if (static_cast<std::size_t>(*o.first_aircraft) < aircraft.size()) aircraft.resize(static_cast<std::size_t>(*o.first_aircraft));
+  }
   return run;
 }
 

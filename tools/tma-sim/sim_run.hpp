@@ -24,6 +24,9 @@ struct SimOptions {
   std::optional<int> iterations;
   std::optional<int> threads;
   std::optional<std::string> backend;  ///< auto | cpu | cuda (overrides the profile)
+  /// Fly only the scenario's first N aircraft (in file order): a short version of a long
+  /// schedule, as the closed-loop tests fly the congested arrivals.
+  std::optional<int> first_aircraft;
   bool quiet = false;
   bool write_files = true;
   /// Sees every update's log as it happens (a progress bar), beside the `progress` lines.

@@ -61,6 +61,9 @@ ScenarioConfig load_scenario_config(const std::string& path, const ModelSettings
       s.desired_bearing_rad = compass_deg_to_chi(static_cast<real>(a.required_number("desired_bearing_deg", 0, 360)));
     }
     if (a.has("initial")) {
+      if (a.has("entry_fuel_kg") && a.child("initial").has("mass_kg")) {
+        throw ConfigError(path, a.key_path("entry_fuel_kg"), "give the entry mass once: initial.mass_kg or entry_fuel_kg");
+      }
       s.initial = read_initial_state(a.child("initial"), s.role == Role::Arrival ? arrival_mass_kg(p) : p.mtow_kg);
     } else if (s.role == Role::Arrival) {
       s.initial = arrival_entry_state(c.airport, model, p, static_cast<real>(a.required_number("entry_bearing_deg", 0, 360)));
@@ -69,6 +72,18 @@ ScenarioConfig load_scenario_config(const std::string& path, const ModelSettings
       if (a.has("entry_altitude_m")) s.initial.z_m = static_cast<real>(a.required_number("entry_altitude_m", 300, 12000));
     } else {
       s.initial = departure_entry_state(c.airport, p);
+    }
+    // Fuel on board at entry (the report's low-fuel arrival): the model's mass above OEW is
+    // its fuel, so the entry mass is OEW plus this, at most the type's MTOW.
+    if (a.has("entry_fuel_kg")) {
+      const double fuel = a.required_number("entry_fuel_kg", 1, 1e6);
+      const double most = static_cast<double>(p.mtow_kg) - static_cast<double>(p.oew_kg);
+      if (fuel > most) {
+        throw ConfigError(path, a.key_path("entry_fuel_kg"),
+                          std::to_string(static_cast<long long>(fuel)) + " kg is more than the " + s.type +
+                              "'s MTOW less OEW (" + std::to_string(static_cast<long long>(most)) + " kg)");
+      }
+      s.initial.mass_kg = p.oew_kg + static_cast<real>(fuel);
     }
     a.finish();
     c.scenario.aircraft.push_back(s);

@@ -47,6 +47,7 @@ void write_results_json(const std::string& path, const RunInfo& info, const SimR
     if (a.role == Role::Departure) o["release_delay_steps"] = a.release_delay_steps;
     o["finish_step"] = a.finish_step;
     o["fuel_kg"] = a.fuel_kg;
+    o["fuel_remaining_kg"] = a.fuel_remaining_kg;
     o["time_in_tma_s"] = a.time_in_tma_s;
     o["min_separation_m"] = finite_or_null(a.min_separation_m);
     o["min_distance_m"] = finite_or_null(a.min_distance_m);

@@ -1,0 +1,70 @@
+// The report's low-fuel pair and, shortened, its congested arrival schedule (issue 18), as
+// the model flies them with no priorities and no runway management, on the test profile:
+// both of the pair land with no loss of separation and the low-fuel one with fuel left; the
+// first congested arrivals all land with none. tools/report-experiments runs the full sets.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "sim_run.hpp"
+
+namespace tma::sim {
+namespace {
+
+SimOptions options(const std::string& scenario, std::uint64_t seed) {
+  SimOptions o;
+  o.scenario_path = std::string(TMA_SOURCE_DIR) + "/config/scenarios/" + scenario;
+  o.solver_path = std::string(TMA_SOURCE_DIR) + "/config/solver/test.yaml";
+  o.seed = seed;
+  o.plant_seed = 100 + seed;
+  o.threads = 2;
+  o.write_files = false;
+  return o;
+}
+
+const AircraftResult& find(const SimResult& r, const std::string& id) {
+  for (const AircraftResult& a : r.aircraft) {
+    if (a.id == id) return a;
+  }
+  throw std::out_of_range("no aircraft " + id);
+}
+
+// LOWFUEL enters with 200 kg: it must land before its fuel runs out (the plant fails it
+// "out of fuel" at OEW), and with the fuel it started with less what it burnt.
+TEST(ReportExperiments, LowFuelPairBothLandSeparatedWithFuelLeft) {
+  for (std::uint64_t seed : {1u, 2u}) {
+    const SimResult r = simulate(options("low_fuel_pair.yaml", seed), nullptr);
+    ASSERT_EQ(r.aircraft.size(), 2u);
+    EXPECT_EQ(r.separation_losses, 0) << "seed " << seed;
+    for (const AircraftResult& a : r.aircraft) {
+      EXPECT_EQ(a.outcome, Outcome::Landed) << a.id << " seed " << seed << " " << a.failure;
+      EXPECT_EQ(a.envelope_violations, 0) << a.id << " seed " << seed;
+    }
+    const AircraftResult& low = find(r, "LOWFUEL");
+    EXPECT_GT(low.fuel_remaining_kg, 0.0) << "seed " << seed;
+    EXPECT_NEAR(low.fuel_remaining_kg, 200.0 - low.fuel_kg, 0.5) << "seed " << seed;
+    // They came close (the pair meets at the join point): the test would pass trivially
+    // if they never shared the airspace.
+    EXPECT_LT(low.min_distance_m, 4.0 * 5556.0) << "seed " << seed;
+  }
+}
+
+// The first 8 of the 24 congested arrivals (entering over the first 32 steps from all
+// round the boundary): all land, none loses separation or leaves its envelope.
+TEST(ReportExperiments, FirstCongestedArrivalsAllLandSeparated) {
+  SimOptions o = options("congested_arrivals.yaml", 1);
+  o.first_aircraft = 8;
+  const SimResult r = simulate(o, nullptr);
+  ASSERT_EQ(r.aircraft.size(), 8u);
+  EXPECT_EQ(r.landed, 8);
+  EXPECT_EQ(r.separation_losses, 0);
+  for (const AircraftResult& a : r.aircraft) {
+    EXPECT_EQ(a.outcome, Outcome::Landed) << a.id << " " << a.failure;
+    EXPECT_EQ(a.envelope_violations, 0) << a.id;
+  }
+}
+
+}  // namespace
+}  // namespace tma::sim
