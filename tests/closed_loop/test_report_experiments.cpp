@@ -4,7 +4,9 @@
 // first congested arrivals all land with none. tools/report-experiments runs the full sets.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -45,13 +47,13 @@ TEST(ReportExperiments, LowFuelPairBothLandSeparatedWithFuelLeft) {
     const AircraftResult& low = find(r, "LOWFUEL");
     EXPECT_GT(low.fuel_remaining_kg, 0.0) << "seed " << seed;
     EXPECT_NEAR(low.fuel_remaining_kg, 200.0 - low.fuel_kg, 0.5) << "seed " << seed;
-    // They came close (the pair meets at the join point): the test would pass trivially
-    // if they never shared the airspace.
-    EXPECT_LT(low.min_distance_m, 4.0 * 5556.0) << "seed " << seed;
+    // They came within two minima (the pair meets at the join point): the test would pass
+    // trivially if they never shared the airspace.
+    EXPECT_LT(low.min_distance_m, 2.0 * 5556.0) << "seed " << seed;
   }
 }
 
-// The first 8 of the 24 congested arrivals (entering over the first 32 steps from all
+// The first 8 of the 24 congested arrivals (entering over the first 27 steps from all
 // round the boundary): all land, none loses separation or leaves its envelope.
 TEST(ReportExperiments, FirstCongestedArrivalsAllLandSeparated) {
   SimOptions o = options("congested_arrivals.yaml", 1);
@@ -60,10 +62,14 @@ TEST(ReportExperiments, FirstCongestedArrivalsAllLandSeparated) {
   ASSERT_EQ(r.aircraft.size(), 8u);
   EXPECT_EQ(r.landed, 8);
   EXPECT_EQ(r.separation_losses, 0);
+  double closest = std::numeric_limits<double>::infinity();
   for (const AircraftResult& a : r.aircraft) {
     EXPECT_EQ(a.outcome, Outcome::Landed) << a.id << " " << a.failure;
     EXPECT_EQ(a.envelope_violations, 0) << a.id;
+    closest = std::min(closest, a.min_distance_m);
   }
+  // Dense enough that the separation constraint had work to do (within two minima).
+  EXPECT_LT(closest, 2.0 * 5556.0);
 }
 
 }  // namespace
