@@ -21,11 +21,11 @@ std::string config_path(const std::string& rel) { return std::string(TMA_SOURCE_
 SimResult run(const std::string& scenario, std::optional<std::uint64_t> seed = std::nullopt, int threads = 2,
                std::optional<int> iterations = std::nullopt) {
   SimOptions o;
-  o.iterations = iterations;
+  o.solver.iterations = iterations;
   o.scenario_path = config_path("scenarios/" + scenario);
   o.solver_path = config_path("solver/test.yaml");
-  o.threads = threads;
-  o.seed = seed;
+  o.solver.threads = threads;
+  o.solver.seed = seed;
   o.write_files = false;
   return simulate(o, nullptr);
 }
@@ -166,7 +166,7 @@ TEST(ClosedLoop, MixedScenarioLandsAndExitsEveryAircraftOnEverySeed) {
     SimOptions o;
     o.scenario_path = config_path("scenarios/mixed.yaml");
     o.solver_path = config_path("solver/test.yaml");
-    o.seed = seed;
+    o.solver.seed = seed;
     o.plant_seed = 100 + seed;
     o.write_files = false;
     const SimResult r = simulate(o, nullptr);

@@ -19,9 +19,9 @@ SimOptions options(const std::string& scenario, std::uint64_t seed) {
   SimOptions o;
   o.scenario_path = std::string(TMA_SOURCE_DIR) + "/config/scenarios/" + scenario;
   o.solver_path = std::string(TMA_SOURCE_DIR) + "/config/solver/test.yaml";
-  o.seed = seed;
+  o.solver.seed = seed;
   o.plant_seed = 100 + seed;
-  o.threads = 2;
+  o.solver.threads = 2;
   o.write_files = false;
   return o;
 }

@@ -58,9 +58,9 @@ TEST(ReflyRun, SmallWindowFliesEndToEndAndItsTableAddsUp) {
   o.from_s = *traffic::parse_iso8601_utc("2020-03-02T13:00:00Z");
   o.to_s = *traffic::parse_iso8601_utc("2020-03-02T13:10:00Z");
   o.openap_dir = std::string(TMA_SHARED_DATA_DIR) + "/openap";  // real types: B738, B772
-  o.particles = 32;
-  o.iterations = 4;
-  o.threads = 2;
+  o.solver.particles = 32;
+  o.solver.iterations = 4;
+  o.solver.threads = 2;
   o.grace_s = 600;
   o.out_dir = (std::filesystem::temp_directory_path() / "tma_refly_run_test").string();
   std::ostringstream out;

@@ -47,7 +47,7 @@ SimResult simulate_in_process(const std::string& scenario, const std::string& so
   sim::SimOptions o;
   o.scenario_path = scenario;
   o.solver_path = solver;
-  o.threads = 2;
+  o.solver.threads = 2;
   o.write_files = false;
   SimResult result = sim::simulate(o, nullptr);
   *digest = trajectory_digest_hex(result.trajectory);

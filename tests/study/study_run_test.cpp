@@ -102,10 +102,10 @@ TEST(StudyRun, TinyCsvDayEveryActiveFlightIsARowAndTheFilesExist) {
   o.refly.dataset.path = dir / "positions.csv";
   o.refly.airport_path = std::string(TMA_SOURCE_DIR) + "/config/airports/ksfo.yaml";
   o.refly.solver_path = std::string(TMA_SOURCE_DIR) + "/config/solver/test.yaml";
-  o.refly.particles = 64;
-  o.refly.iterations = 4;
-  o.refly.threads = 2;
-  o.refly.seed = 1;
+  o.refly.solver.particles = 64;
+  o.refly.solver.iterations = 4;
+  o.refly.solver.threads = 2;
+  o.refly.solver.seed = 1;
   o.refly.grace_s = 900;
   o.windows = 2;
   o.choice.quiet_minutes = 10;

@@ -6,7 +6,7 @@ add_library(tma_refly_run STATIC refly_cli.cpp refly_run.cpp refly_table.cpp)
 target_include_directories(tma_refly_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(tma_refly_run PRIVATE ${TMA_WARNINGS})
 target_link_libraries(tma_refly_run PUBLIC tma_sim_run tma_adapters_refly tma_adapters_traffic tma_adapters_config
-                      tma_adapters_output tma_adapters_performance tma_core CLI11::CLI11)
+                      tma_adapters_output tma_adapters_performance tma_core tma_dataset_cli CLI11::CLI11)
 
 add_executable(tma-refly main.cpp)
 target_compile_options(tma-refly PRIVATE ${TMA_WARNINGS})

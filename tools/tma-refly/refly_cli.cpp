@@ -1,5 +1,7 @@
 #include "refly_cli.hpp"
 
+#include "solver_cli.hpp"
+
 namespace tma::refly {
 
 ReflyCli::ReflyCli(CLI::App& app, ReflyOptions& o) : o_(o) {
@@ -27,13 +29,8 @@ ReflyCli::ReflyCli(CLI::App& app, ReflyOptions& o) : o_(o) {
                "the TMA with)");
   app.add_option("--wind", o.wind_yaml, "the scenario's wind block (YAML flow), e.g. \"{kind: iid, iid_sigma_mps: 2}\"")
       ->capture_default_str();
-  app.add_option("--seed", o.seed, "optimiser seed (overrides the profile)");
+  tools::add_solver_overrides(app, o.solver);
   app.add_option("--plant-seed", o.plant_seed, "plant wind seed (default 2)");
-  app.add_option("--particles", o.particles, "particles L (overrides the profile)")->check(CLI::Range(2, 1 << 22));
-  app.add_option("--iterations", o.iterations, "iterations J_max (overrides the profile)")->check(CLI::Range(1, 10000));
-  app.add_option("--threads", o.threads, "CPU worker threads, 0 = all")->check(CLI::Range(0, 1024));
-  app.add_option("--backend", o.backend, "auto | cpu | cuda (default: the profile's)")
-      ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
   app.add_option("--wind-u", o.cleaning.wind_u_mps, "cleaning: nominal wind towards east, m/s (for TAS)");
   app.add_option("--wind-v", o.cleaning.wind_v_mps, "cleaning: nominal wind towards north, m/s (for TAS)");
 }

@@ -27,12 +27,8 @@ sim::SimOptions sim_options(const ReflyOptions& o, const std::string& scenario_p
   s.solver_path = o.solver_path;
   s.openap_dir = o.openap_dir;
   s.out_dir = o.out_dir;
-  s.seed = o.seed;
+  s.solver = o.solver;
   s.plant_seed = o.plant_seed;
-  s.particles = o.particles;
-  s.iterations = o.iterations;
-  s.threads = o.threads;
-  s.backend = o.backend;
   s.write_files = false;
   s.on_step = o.on_step;
   return s;

@@ -10,6 +10,7 @@
 #include <ostream>
 #include <string>
 
+#include "adapters/config/solver_config.hpp"
 #include "adapters/refly/refly_scenario.hpp"
 #include "adapters/traffic/cleaning_settings.hpp"
 #include "adapters/traffic/dataset.hpp"
@@ -28,9 +29,8 @@ struct ReflyOptions {
   std::string solver_path;               ///< solver profile
   std::string openap_dir;                ///< "" = the built-in A320 for every type
   std::string out_dir = "out/refly";
-  std::optional<std::uint64_t> seed, plant_seed;
-  std::optional<int> particles, iterations, threads;
-  std::optional<std::string> backend;    ///< overrides the profile's
+  config::SolverOverrides solver;        ///< seed, particles, iterations, threads, backend
+  std::optional<std::uint64_t> plant_seed;
   double grace_s = 1800;                 ///< flown after the window's end
   std::string arrival_runway, departure_runway;  ///< "" = from the data
   bool spec_departure_targets = false;  ///< SPEC's 10,000 m / 128.6 m/s instead of the recorded exit

@@ -8,4 +8,4 @@ target_link_libraries(tma_sim_run PUBLIC tma_core tma_adapters_config tma_adapte
 
 add_executable(tma-sim main.cpp)
 target_compile_options(tma-sim PRIVATE ${TMA_WARNINGS})
-target_link_libraries(tma-sim PRIVATE tma_sim_run CLI11::CLI11)
+target_link_libraries(tma-sim PRIVATE tma_sim_run tma_dataset_cli CLI11::CLI11)

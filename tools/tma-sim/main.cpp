@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "adapters/performance/performance_catalog.hpp"
+#include "solver_cli.hpp"
 #include "sim_run.hpp"
 
 int main(int argc, char** argv) {
@@ -17,13 +18,8 @@ int main(int argc, char** argv) {
   app.add_option("--solver", opt.solver_path, "solver profile YAML (default: the scenario's)")->check(CLI::ExistingFile);
   app.add_option("--openap", opt.openap_dir, "OpenAP data folder for types other than the built-in A320");
   app.add_option("--out", opt.out_dir, "folder for results.json and trajectory.csv")->capture_default_str();
-  app.add_option("--seed", opt.seed, "optimiser seed (overrides the profile)");
+  tma::tools::add_solver_overrides(app, opt.solver);
   app.add_option("--plant-seed", opt.plant_seed, "plant wind seed (overrides the scenario)");
-  app.add_option("--particles", opt.particles, "particles L (overrides the profile)")->check(CLI::Range(2, 1 << 22));
-  app.add_option("--iterations", opt.iterations, "iterations J_max (overrides the profile)")->check(CLI::Range(1, 10000));
-  app.add_option("--threads", opt.threads, "CPU worker threads, 0 = all")->check(CLI::Range(0, 1024));
-  app.add_option("--backend", opt.backend, "auto | cpu | cuda (overrides the profile)")
-      ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
   app.add_option("--first", opt.first_aircraft, "fly only the scenario's first N aircraft (a short version)")
       ->check(CLI::Range(1, 100000));
   app.add_flag("--quiet", opt.quiet, "no per-update lines");

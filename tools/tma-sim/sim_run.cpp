@@ -19,11 +19,7 @@ namespace tma::sim {
 config::SolverConfig solver_config(const SimOptions& o, const std::string& scenario_default) {
   const std::string path = !o.solver_path.empty() ? o.solver_path : scenario_default;
   config::SolverConfig s = path.empty() ? config::SolverConfig{} : config::load_solver_config(path);
-  if (o.seed) s.smc.seed = *o.seed;
-  if (o.particles) s.smc.particles = *o.particles;
-  if (o.iterations) s.smc.iterations = *o.iterations;
-  if (o.threads) s.smc.threads = *o.threads;
-  if (o.backend) s.backend = *o.backend;
+  config::apply_solver_overrides(o.solver, s);
   return s;
 }
 

@@ -18,12 +18,8 @@ struct SimOptions {
   std::string solver_path;   ///< empty: the scenario's default profile
   std::string openap_dir;    ///< empty: built-in A320 only
   std::string out_dir = "out";
-  std::optional<std::uint64_t> seed;
+  config::SolverOverrides solver;  ///< seed, particles, iterations, threads, backend
   std::optional<std::uint64_t> plant_seed;
-  std::optional<int> particles;
-  std::optional<int> iterations;
-  std::optional<int> threads;
-  std::optional<std::string> backend;  ///< auto | cpu | cuda (overrides the profile)
   /// Fly only the scenario's first N aircraft (in file order): a short version of a long
   /// schedule, as the closed-loop tests fly the congested arrivals.
   std::optional<int> first_aircraft;

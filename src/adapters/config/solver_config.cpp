@@ -222,4 +222,12 @@ BackendRequest backend_request(const SolverConfig& solver) {
   return request;
 }
 
+void apply_solver_overrides(const SolverOverrides& o, SolverConfig& s) {
+  if (o.seed) s.smc.seed = *o.seed;
+  if (o.particles) s.smc.particles = *o.particles;
+  if (o.iterations) s.smc.iterations = *o.iterations;
+  if (o.threads) s.smc.threads = *o.threads;
+  if (o.backend) s.backend = *o.backend;
+}
+
 } // namespace tma::config

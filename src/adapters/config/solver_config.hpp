@@ -2,6 +2,8 @@
 /// @file solver_config.hpp
 /// @brief Solver profile files (`config/solver/*.yaml`): SMC settings, MPC window and the
 /// model's constraints and cost weights.
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "config_node.hpp"
@@ -24,6 +26,17 @@ struct SolverConfig {
 /// Reads a solver profile; every key optional (defaults: SPEC), unknown keys rejected.
 SolverConfig load_solver_config(const std::string& path);
 SolverConfig read_solver_config(ConfigNode& node);
+
+/// A run's replacements for a profile's settings (tma-sim's, tma-refly's and tma-study's
+/// command lines: tools/dataset-cli add_solver_overrides); each one given wins.
+struct SolverOverrides {
+  std::optional<std::uint64_t> seed;
+  std::optional<int> particles, iterations, threads;
+  std::optional<std::string> backend;  ///< auto | cpu | cuda
+};
+
+/// `solver` with the given overrides applied.
+void apply_solver_overrides(const SolverOverrides& overrides, SolverConfig& solver);
 
 /// The backend a profile asks for (its backend, cuda_* keys and smc.threads), as the
 /// service and tma-sim hand it to make_backend.

@@ -23,7 +23,9 @@ struct RunInfo {
 
 /// Results JSON: run info, totals and one object per aircraft.
 void write_results_json(const std::string& path, const RunInfo& info, const SimResult& result);
-/// Trajectory CSV: one row per aircraft per plant step (SI, plus compass heading).
+/// Trajectory CSV: one row per aircraft per plant step (SI, plus compass heading). The
+/// `throttle` column is the control as flown, signed: in [0, 1] engine throttle, below 0
+/// idle thrust with the speed brakes out by its magnitude (aircraft_state.hpp Control).
 void write_trajectory_csv(const std::string& path, const SimResult& result);
 /// Summary table: one line per aircraft and the totals.
 void print_summary(std::ostream& out, const RunInfo& info, const SimResult& result);
