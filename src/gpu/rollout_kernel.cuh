@@ -36,8 +36,14 @@ constexpr int kMaxRolloutThreads = 1024;
 /// Registers a rollout thread may use: 48 lets 4 blocks of 320 threads (N = 10) share a
 /// multiprocessor instead of 3 at 64, which was 1.8 % faster on an H100 (321.7 against
 /// 327.5 ms per update, one run) despite about 200 bytes of spills; 48 x 1024 threads
-/// still fit one multiprocessor's 64 K registers.
+/// still fit one multiprocessor's 64 K registers. Since the flyable formulation's terms, 64
+/// is faster again (364.0 against 371.5 ms per update with solver/report_flyable.yaml,
+/// 324.9 against 332.7 with report.yaml, 56 slower than both: one H100 run at 3052cb1);
+/// the switch waits for the equivalence tests at 64 on a device. -DTMA_ROLLOUT_REGISTERS=...
+/// in the CUDA flags builds another count, to time it.
+#ifndef TMA_ROLLOUT_REGISTERS
 #define TMA_ROLLOUT_REGISTERS 48
+#endif
 
 /// How one particle's aircraft map onto warps.
 struct RolloutLayout {

@@ -3,6 +3,7 @@ tma_add_test(test_core
     test_air_track.cpp
     test_angles.cpp
     test_constraints.cpp
+    test_control_limits.cpp
     test_costs.cpp
     test_determinism.cpp
     test_dynamics.cpp

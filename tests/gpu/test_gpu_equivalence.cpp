@@ -29,6 +29,13 @@ bool close_rel(double a, double b, double rel, double abs_floor) {
   return std::fabs(a - b) <= rel * std::max(std::fabs(a), std::fabs(b)) + abs_floor;
 }
 
+/// Asserts a backend call succeeded, printing the backend's reason when it did not.
+#define ASSERT_OK(call)                                               \
+  do {                                                                 \
+    const BackendStatus status_ = (call);                              \
+    ASSERT_TRUE(status_.ok) << status_.reason;                         \
+  } while (0)
+
 TEST(GpuModel, EveryModelFunctionMatchesTheCpu) {
   SKIP_WITHOUT_GPU();
   const PerformanceParams p = a320_performance();
@@ -162,10 +169,10 @@ void expect_weights_match(const SmcProblem& p, double* separation_fraction, bool
   EXPECT_TRUE(gpu_backend.status().ok) << gpu_backend.status().reason;
   if (!gpu_backend.status().ok) return;
   ASSERT_TRUE(cpu.load(p, s, 3, {}, {}).ok);
-  ASSERT_TRUE(gpu_backend.load(p, s, 3, {}, {}).ok);
+  ASSERT_OK(gpu_backend.load(p, s, 3, {}, {}));
   // Initial controls come from the same streams: equal to float rounding.
   std::vector<Control> gc;
-  ASSERT_TRUE(gpu_backend.download_controls(gc).ok);
+  ASSERT_OK(gpu_backend.download_controls(gc));
   ASSERT_EQ(gc.size(), cpu.controls().size());
   for (std::size_t i = 0; i < gc.size(); ++i) {
     ASSERT_NEAR(gc[i].throttle, cpu.controls()[i].throttle, 1e-6f);
@@ -174,12 +181,12 @@ void expect_weights_match(const SmcProblem& p, double* separation_fraction, bool
   }
   for (int iteration : {1, 2}) {
     // Feed both the very same controls, then evaluate with the same disturbances.
-    ASSERT_TRUE(gpu_backend.upload_controls(cpu.controls()).ok);
+    ASSERT_OK(gpu_backend.upload_controls(cpu.controls()));
     const int samples = s.schedule.samples(iteration);
     ASSERT_TRUE(cpu.evaluate(iteration, samples).ok);
-    ASSERT_TRUE(gpu_backend.evaluate(iteration, samples).ok);
+    ASSERT_OK(gpu_backend.evaluate(iteration, samples));
     std::vector<double> glw;
-    ASSERT_TRUE(gpu_backend.download_log_weights(glw).ok);
+    ASSERT_OK(gpu_backend.download_log_weights(glw));
     const std::vector<double>& clw = cpu.log_weights();
     ASSERT_EQ(glw.size(), clw.size());
     std::size_t agree = 0, both = 0, close = 0, feasible = 0;
@@ -307,17 +314,17 @@ TEST(GpuBackend, XorwowDisturbancesReachTheCpuPlanQuality) {
     s.particles = 4096;
     gpu::CudaBackend philox;
     gpu::CudaBackend xorwow(xorwow_settings);
-    ASSERT_TRUE(philox.load(p, s, 3, {}, {}).ok);
-    ASSERT_TRUE(xorwow.load(p, s, 3, {}, {}).ok);
+    ASSERT_OK(philox.load(p, s, 3, {}, {}));
+    ASSERT_OK(xorwow.load(p, s, 3, {}, {}));
     std::vector<Control> controls;
-    ASSERT_TRUE(philox.download_controls(controls).ok);
-    ASSERT_TRUE(xorwow.upload_controls(controls).ok);
+    ASSERT_OK(philox.download_controls(controls));
+    ASSERT_OK(xorwow.upload_controls(controls));
     const int samples = s.schedule.samples(1);
-    ASSERT_TRUE(philox.evaluate(1, samples).ok);
-    ASSERT_TRUE(xorwow.evaluate(1, samples).ok);
+    ASSERT_OK(philox.evaluate(1, samples));
+    ASSERT_OK(xorwow.evaluate(1, samples));
     std::vector<double> wp, wx;
-    ASSERT_TRUE(philox.download_log_weights(wp).ok);
-    ASSERT_TRUE(xorwow.download_log_weights(wx).ok);
+    ASSERT_OK(philox.download_log_weights(wp));
+    ASSERT_OK(xorwow.download_log_weights(wx));
     ASSERT_EQ(wp.size(), wx.size());
     std::size_t feasible_p = 0, feasible_x = 0, both = 0, differ = 0;
     for (std::size_t i = 0; i < wp.size(); ++i) {
