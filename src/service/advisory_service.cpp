@@ -88,6 +88,16 @@ AdvisoryService::AdvisoryService(ServiceConfig config, ServiceOptions options, S
       spdlog::warn("states reader: {} ({} samples refused, {} lost so far)", what, refused, lost);
     }
   };
+  // A source whose QoS cannot match is otherwise silent on both sides: logged once per such
+  // writer, with what this reader requests, and counted in the status.
+  sh.on_incompatible_qos = [this, requested](std::uint32_t total, const std::string& policy) {
+    incompatible_writers_ = total;
+    spdlog::warn("states reader: a state writer's QoS is incompatible ({}; {} such writers so far): its samples are "
+                 "not heard. A source must offer RELIABLE, TRANSIENT_LOCAL, liveliness AUTOMATIC with a lease of at "
+                 "most 1 s and {} (profile tma_states_writer, docs/dds-interface.md)",
+                 policy, total,
+                 requested ? fmt::format("a Deadline of at most {:.3f} s", *requested) : std::string("any Deadline"));
+  };
   dds::EndpointQos states_qos{"tma_states_reader", requested};
   states_qos.recycle_when_full = true;
   states_ = std::make_unique<dds::Reader<dds::StateMessage>>(*domain_, config_.dds.topics.states, states_qos, sh);
@@ -344,6 +354,9 @@ void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& heard, s
   status.rejected = dds::RejectionCounts{r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8], r[9]};
   status.dds_rejected_samples = dds_refused_.load();
   status.dds_lost_samples = dds_lost_.load();
+  status.incompatible_state_writers = incompatible_writers_.load();
+  status.update_interval_s = config_.clock.mode == ClockMode::Realtime ? config_.interval_s() : 0.0;
+  status.clock_rate = config_.clock.rate;
   fill_sources(status);
   const dds::WriteResult w = status_->write(status);
   if (!w.ok) spdlog::error("update {}: status not published: {}", k, w.error);

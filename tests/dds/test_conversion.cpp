@@ -11,6 +11,7 @@
 #include "adapters/dds/advisory_conversion.hpp"
 #include "adapters/dds/frame_conversion.hpp"
 #include "adapters/dds/heading_conversion.hpp"
+#include "adapters/dds/key_payload.hpp"
 #include "adapters/dds/state_conversion.hpp"
 #include "adapters/dds/status_conversion.hpp"
 #include "core/angles.hpp"
@@ -131,12 +132,12 @@ TEST(DdsStateConversion, BadValuesPassThroughForThePictureToReject) {
 
 TEST(DdsStateConversion, StringsBeyondTheIdlBoundsAreReportedNotTruncated) {
   StateMessage m = sample_state();
-  m.id = std::string(17, 'X');
+  m.id = std::string(12, 'X');
   m.callsign = "TOOLONGCS";
   const std::string why = check_bounds(m);
-  EXPECT_NE(why.find("id 'XXXXXXXXXXXXXXXXX' has 17 characters, at most 16"), std::string::npos) << why;
+  EXPECT_NE(why.find("id 'XXXXXXXXXXXX' has 12 characters, at most 11"), std::string::npos) << why;
   EXPECT_NE(why.find("callsign"), std::string::npos) << why;
-  m.id = std::string(16, 'X');
+  m.id = std::string(11, 'X');
   m.callsign = "BAW123";
   EXPECT_EQ(check_bounds(m), "");
 }
@@ -320,6 +321,29 @@ TEST(DdsFrameConversion, RoundTripKeepsTheOrder) {
   EXPECT_EQ(b.ids, f.ids);
   f.ids.assign(65, "X");
   EXPECT_NE(check_bounds(f).find("ids has 65 elements, at most 64"), std::string::npos);
+}
+
+
+// Fast DDS 2.9 puts another vendor's key-only dispose payload in the instance handle
+// (key_payload.hpp): the id is read back from it, and nothing else is taken for one.
+TEST(DdsKeyPayload, ReadsTheIdBackFromAKeyOnlyPayloadOfEitherEndianness) {
+  // As Cyclone DDS 0.10 sent the dispose of "CYC2": CDR_LE, 3 bytes of padding, length 5.
+  const std::uint8_t cyclone[16] = {0x00, 0x01, 0x00, 0x03, 0x05, 0, 0, 0, 'C', 'Y', 'C', '2', 0, 0, 0, 0};
+  EXPECT_EQ(id_from_key_payload(cyclone), "CYC2");
+  const std::uint8_t big_endian[16] = {0x00, 0x00, 0x00, 0x00, 0, 0, 0, 8, 'A', 'B', 'C', 'D', 'E', 'F', 'G', 0};
+  EXPECT_EQ(id_from_key_payload(big_endian), "ABCDEFG");
+}
+
+TEST(DdsKeyPayload, AKeyHashOrGarbageGivesNoId) {
+  // Fast DDS's own key hash of "CYC2" (big-endian length, no encapsulation header).
+  const std::uint8_t key_hash[16] = {0, 0, 0, 5, 'C', 'Y', 'C', '2', 0, 0, 0, 0, 0, 0, 0, 0};
+  EXPECT_EQ(id_from_key_payload(key_hash), "");
+  const std::uint8_t too_long[16] = {0x00, 0x01, 0x00, 0x00, 9, 0, 0, 0, 'A', 'B', 'C', 'D', 'E', 'F', 'G', 'H'};
+  EXPECT_EQ(id_from_key_payload(too_long), "");
+  const std::uint8_t unterminated[16] = {0x00, 0x01, 0x00, 0x00, 3, 0, 0, 0, 'A', 'B', 'C', 0, 0, 0, 0, 0};
+  EXPECT_EQ(id_from_key_payload(unterminated), "");
+  const std::uint8_t mutable_encoding[16] = {0x00, 0x03, 0x00, 0x00, 3, 0, 0, 0, 'A', 'B', 0, 0, 0, 0, 0, 0};
+  EXPECT_EQ(id_from_key_payload(mutable_encoding), "");
 }
 
 }  // namespace

@@ -137,7 +137,7 @@ TEST(ReplayPlan, KeepsFeedIdsAndCallsignsWithinTheirBounds) {
   b.track.callsign = "UAL1";
   const ReplayPlan plan = plan_replay({a, b}, window(kT0, kT0 + 3600), mass_of);
   ASSERT_EQ(plan.flights.size(), 2u);
-  EXPECT_LE(plan.flights[0].id.size(), 16u);
+  EXPECT_LE(plan.flights[0].id.size(), 11u);
   EXPECT_NE(plan.flights[0].id, plan.flights[1].id);
   EXPECT_EQ(plan.flights[0].callsign, "CALLSIGN");
   EXPECT_EQ(plan.counts.shortened_ids, 2u);

@@ -32,7 +32,7 @@ int run(tools::ReplayOptions& o, service::StopSignal& stop) {
   const tools::DatasetOptions& d = o.data;
   const traffic::RecordedTraffic traffic = traffic::load_recorded_traffic(d.dataset, d.runways_csv, d.airport, d.cleaning);
   replay::ReplayMasses masses(o.openap_dir);
-  o.replay.id_chars = dds::IdlBounds::id_chars;
+  o.replay.id_chars = dds::IdlBounds::aircraft_id_chars;
   o.replay.callsign_chars = dds::IdlBounds::callsign_chars;
   const replay::ReplayPlan plan = replay::plan_replay(
       traffic.passages, o.replay, [&](const std::string& type, Role role) { return masses.mass_kg(type, role); });

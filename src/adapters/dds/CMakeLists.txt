@@ -35,6 +35,7 @@ add_library(tma_adapters_dds_conversion STATIC
   advisory_conversion.cpp
   frame_conversion.cpp
   heading_conversion.cpp
+  key_payload.cpp
   state_conversion.cpp
   status_conversion.cpp
 )

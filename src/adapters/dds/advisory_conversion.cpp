@@ -53,7 +53,7 @@ PlanSource from_idl_source(tma_idl::PlanSource s) {
 
 std::string check_bounds(const AdvisoryMessage& m) {
   std::string why;
-  check_chars(why, "id", m.id, IdlBounds::id_chars);
+  check_chars(why, "id", m.id, IdlBounds::aircraft_id_chars);
   check_chars(why, "callsign", m.callsign, IdlBounds::callsign_chars);
   check_chars(why, "performance_type", m.performance_type, IdlBounds::icao_type_chars);
   check_items(why, "trajectory", m.trajectory.size(), IdlBounds::trajectory_steps);

@@ -24,6 +24,7 @@
 #include "advisory_conversion.hpp"
 #include "domain_impl.hpp"
 #include "frame_conversion.hpp"
+#include "key_payload.hpp"
 #include "state_conversion.hpp"
 #include "status_conversion.hpp"
 #include "tma_idl/advisoryPubSubTypes.h"
@@ -103,6 +104,22 @@ void apply(const EndpointQos& q, Qos& qos) {
   if (q.deadline_s) {
     if (!(*q.deadline_s > 0.0)) throw std::runtime_error("dds: deadline of profile '" + q.profile + "' must be > 0 s");
     qos.deadline().period = seconds(*q.deadline_s);
+  }
+}
+
+/// The policy named in an incompatible-QoS status, as the XML profiles spell it.
+const char* policy_name(fdds::QosPolicyId_t id) {
+  switch (id) {
+    case fdds::DURABILITY_QOS_POLICY_ID: return "DURABILITY";
+    case fdds::DEADLINE_QOS_POLICY_ID: return "DEADLINE";
+    case fdds::LIVELINESS_QOS_POLICY_ID: return "LIVELINESS";
+    case fdds::RELIABILITY_QOS_POLICY_ID: return "RELIABILITY";
+    case fdds::OWNERSHIP_QOS_POLICY_ID: return "OWNERSHIP";
+    case fdds::DESTINATIONORDER_QOS_POLICY_ID: return "DESTINATION_ORDER";
+    case fdds::PRESENTATION_QOS_POLICY_ID: return "PRESENTATION";
+    case fdds::LATENCYBUDGET_QOS_POLICY_ID: return "LATENCY_BUDGET";
+    case fdds::DATAREPRESENTATION_QOS_POLICY_ID: return "DATA_REPRESENTATION";
+    default: return "another policy";
   }
 }
 
@@ -224,6 +241,7 @@ struct Reader<Message>::Impl {
   std::size_t recycle_at = 0;  ///< instances held when the reader is recreated
   std::uint32_t refused = 0, lost = 0;  ///< over recreations
   std::uint32_t refused_base = 0, lost_base = 0;  ///< totals of the readers before this one
+  std::uint32_t incompatible = 0, incompatible_base = 0;  ///< writers that could not match, likewise
 
   void run();
   /// Takes what `from` holds, in batches; stops when the reader must be recreated, or after
@@ -245,6 +263,18 @@ struct Reader<Message>::Impl {
   std::string id_of(const fdds::InstanceHandle_t& h) const {
     const auto it = ids.find(h);
     return it == ids.end() ? std::string() : it->second;
+  }
+  /// The instance a disposal or unregistration is for: its handle, or, for another
+  /// vendor's writer whose key payload Fast DDS 2.9 took for the handle (key_payload.hpp),
+  /// the instance with the id read back from it.
+  std::map<fdds::InstanceHandle_t, std::string>::iterator instance_gone(const fdds::InstanceHandle_t& h) {
+    const auto it = ids.find(h);
+    if (it != ids.end()) return it;
+    std::uint8_t bytes[16];
+    for (std::size_t i = 0; i < 16; ++i) bytes[i] = h.value[i];
+    const std::string id = id_from_key_payload(bytes);
+    if (id.empty()) return ids.end();
+    return std::find_if(ids.begin(), ids.end(), [&id](const auto& entry) { return entry.second == id; });
   }
 };
 
@@ -279,6 +309,12 @@ void Reader<Message>::Impl::run() {
       reader->get_requested_deadline_missed_status(s);
       if (handlers.on_deadline_missed) handlers.on_deadline_missed(id_of(s.last_instance_handle));
     }
+    if (changes.is_active(fdds::StatusMask::requested_incompatible_qos())) {
+      fdds::RequestedIncompatibleQosStatus s;
+      reader->get_requested_incompatible_qos_status(s);
+      incompatible = incompatible_base + s.total_count;
+      if (handlers.on_incompatible_qos) handlers.on_incompatible_qos(incompatible, policy_name(s.last_policy_id));
+    }
     bool full = false;
     if (changes.is_active(fdds::StatusMask::sample_rejected()) || changes.is_active(fdds::StatusMask::sample_lost())) {
       fdds::SampleRejectedStatus r;
@@ -309,7 +345,8 @@ bool Reader<Message>::Impl::create_reader() {
   reader->get_statuscondition().set_enabled_statuses(
       fdds::StatusMask::data_available() << fdds::StatusMask::liveliness_changed()
       << fdds::StatusMask::requested_deadline_missed() << fdds::StatusMask::subscription_matched()
-      << fdds::StatusMask::sample_rejected() << fdds::StatusMask::sample_lost());
+      << fdds::StatusMask::sample_rejected() << fdds::StatusMask::sample_lost()
+      << fdds::StatusMask::requested_incompatible_qos());
   return true;
 }
 
@@ -324,6 +361,7 @@ void Reader<Message>::Impl::recycle(fdds::WaitSet& waitset, const char* why) {
   waitset.detach_condition(old->get_statuscondition());
   refused_base = refused;
   lost_base = lost;
+  incompatible_base = incompatible;
   const std::size_t held = ids.size();
   ids.clear();
   qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
@@ -375,9 +413,11 @@ void Reader<Message>::Impl::take_all(fdds::DataReader* from, int max_batches) {
           handlers.on_sample(std::move(m));
         }
       } else if (info.instance_state == fdds::NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) {
-        ids.erase(info.instance_handle);  // its writers left (Fast DDS frees the instance)
+        // Its writers left (Fast DDS frees the instance).
+        const auto it = instance_gone(info.instance_handle);
+        if (it != ids.end()) ids.erase(it);
       } else if (info.instance_state == fdds::NOT_ALIVE_DISPOSED_INSTANCE_STATE) {
-        const auto it = ids.find(info.instance_handle);
+        const auto it = instance_gone(info.instance_handle);
         if (it == ids.end()) continue;
         const std::string id = it->second;
         ids.erase(it);

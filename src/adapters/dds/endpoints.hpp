@@ -89,6 +89,10 @@ struct ReaderHandlers {
   /// Samples Fast DDS refused (resource limits) or reported lost: totals since the reader
   /// was created (over its recreations), and what happened last.
   std::function<void(std::uint32_t refused_total, std::uint32_t lost_total, const std::string& what)> on_refused;
+  /// A writer was discovered whose offered QoS cannot satisfy what this reader requests (so
+  /// it never matches and none of its samples arrive): the total since the reader was
+  /// created, one per such writer, and the policy that failed last (e.g. "DURABILITY").
+  std::function<void(std::uint32_t incompatible_total, const std::string& policy)> on_incompatible_qos;
 };
 
 template <class Message>

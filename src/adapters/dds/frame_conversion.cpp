@@ -8,7 +8,7 @@ std::string check_bounds(const FrameMessage& m) {
   std::string why;
   check_chars(why, "source", m.source, IdlBounds::id_chars);
   check_items(why, "ids", m.ids.size(), IdlBounds::frame_aircraft);
-  for (const std::string& id : m.ids) check_chars(why, "ids[]", id, IdlBounds::id_chars);
+  for (const std::string& id : m.ids) check_chars(why, "ids[]", id, IdlBounds::aircraft_id_chars);
   return why;
 }
 

@@ -17,7 +17,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Bounds of the IDL types (idl/*.idl); a message beyond them cannot be written.
 struct IdlBounds {
-  static constexpr std::size_t id_chars = 16;
+  static constexpr std::size_t id_chars = 16;  ///< names: service, frame source
+  /// Aircraft ids (the AircraftState and Advisory key, frame ids): 11 so that the key's CDR
+  /// form fits the 16-byte key hash and other vendors accept disposals (idl/aircraft_state.idl).
+  static constexpr std::size_t aircraft_id_chars = 11;
   static constexpr std::size_t callsign_chars = 8;
   static constexpr std::size_t icao_type_chars = 8;
   static constexpr std::size_t backend_chars = 16;
@@ -160,6 +163,10 @@ struct StatusMessage {
   RejectionCounts rejected;
   std::uint32_t dds_rejected_samples = 0;
   std::uint32_t dds_lost_samples = 0;
+  /// State writers whose offered QoS the states reader could not match (never heard).
+  std::uint32_t incompatible_state_writers = 0;
+  double update_interval_s = 0;  ///< source seconds; 0 in lockstep
+  double clock_rate = 1;         ///< K: a writer's Deadline must be at most 1.5 interval / K wall seconds
   int sources = 0;
   int sources_over_limit = 0;
   std::vector<SourceStatusMessage> source_status;  ///< at most IdlBounds::status_sources

@@ -11,7 +11,7 @@ namespace tma::dds {
 
 std::string check_bounds(const StateMessage& m) {
   std::string why;
-  check_chars(why, "id", m.id, IdlBounds::id_chars);
+  check_chars(why, "id", m.id, IdlBounds::aircraft_id_chars);
   check_chars(why, "callsign", m.callsign, IdlBounds::callsign_chars);
   check_chars(why, "icao_type", m.icao_type, IdlBounds::icao_type_chars);
   return why;

@@ -56,6 +56,9 @@ tma_idl::ServiceStatus to_idl(const StatusMessage& m) {
   s.rejected().implausible(m.rejected.implausible);
   s.dds_rejected_samples(m.dds_rejected_samples);
   s.dds_lost_samples(m.dds_lost_samples);
+  s.incompatible_state_writers(m.incompatible_state_writers);
+  s.update_interval_s(m.update_interval_s);
+  s.clock_rate(m.clock_rate);
   s.sources(to_u16(m.sources));
   s.sources_over_limit(to_u16(m.sources_over_limit));
   for (const SourceStatusMessage& src : m.source_status) {
@@ -107,6 +110,9 @@ StatusMessage from_idl(const tma_idl::ServiceStatus& s) {
   m.rejected.implausible = s.rejected().implausible();
   m.dds_rejected_samples = s.dds_rejected_samples();
   m.dds_lost_samples = s.dds_lost_samples();
+  m.incompatible_state_writers = s.incompatible_state_writers();
+  m.update_interval_s = s.update_interval_s();
+  m.clock_rate = s.clock_rate();
   m.sources = s.sources();
   m.sources_over_limit = s.sources_over_limit();
   for (const tma_idl::SourceStatus& o : s.source_status()) {

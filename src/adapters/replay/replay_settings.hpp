@@ -24,7 +24,7 @@ struct ReplaySettings {
   /// Interval sampling: no samples are made across a gap between recorded points longer than
   /// this (traffic::ResampleSettings::max_gap_s): the flight is silent there, as it was.
   double max_gap_s = 300;
-  std::size_t id_chars = 16;       ///< bounds of the feed's id and callsign strings
+  std::size_t id_chars = 11;       ///< bounds of the feed's id (the IDL aircraft key) and callsign strings
   std::size_t callsign_chars = 8;
 };
 
