@@ -10,6 +10,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools openjdk-17-jre-headless cpp gcc
   libcpp-httplib-dev  # tma-display's HTTP server
+  cyclonedds-dev cyclonedds-tools libcycloneddsidl0  # tests/interop: a client on another DDS vendor (0.10.2)
   chromium            # tma-display's browser test (headless; driven by playwright-core)
 )
 
