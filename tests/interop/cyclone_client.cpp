@@ -1,6 +1,7 @@
 #include "cyclone_client.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
@@ -39,6 +40,7 @@ void take_all(dds_entity_t reader, OnValid on_valid, OnGone on_gone) {
   void* samples[kBatch] = {};
   dds_sample_info_t infos[kBatch];
   for (;;) {
+    samples[0] = nullptr;  // a null first pointer asks Cyclone for a loan
     const dds_return_t n = dds_take(reader, samples, infos, kBatch, kBatch);
     if (n <= 0) return;
     for (dds_return_t i = 0; i < n; ++i) {
@@ -97,10 +99,14 @@ CycloneClient::CycloneClient(int domain, double state_deadline_s) {
   // The key hash goes with every sample, disposal and unregistration (Cyclone leaves it out
   // by default): Fast DDS 2.9 needs it to tell which instance a disposal is for when the
   // key payload is over 16 bytes (ids of 8 characters or more; docs/dds-interface.md).
+  // A CYCLONEDDS_URI of the caller's (e.g. its network interfaces) is kept: Cyclone merges
+  // the comma-separated parts.
+  std::string config = "<CycloneDDS><Domain id=\"any\"><Internal><GenerateKeyhash>true</GenerateKeyhash></Internal>"
+                       "</Domain></CycloneDDS>";
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  if (uri != nullptr && *uri != '\0') config = std::string(uri) + "," + config;
   const auto id = static_cast<dds_domainid_t>(domain);
-  domain_ = check(dds_create_domain(id, "<CycloneDDS><Domain id=\"any\"><Internal><GenerateKeyhash>true</GenerateKeyhash>"
-                                        "</Internal></Domain></CycloneDDS>"),
-                  "the domain");
+  domain_ = check(dds_create_domain(id, config.c_str()), "the domain");
   participant_ = check(dds_create_participant(id, nullptr, nullptr), "a participant");
   const dds_entity_t states_topic = check(dds_create_topic(participant_, &tma_idl_AircraftState_desc, kStatesTopic, nullptr, nullptr), kStatesTopic);
   const dds_entity_t advisories_topic =

@@ -6,8 +6,10 @@
 // of being silently ignored.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <optional>
@@ -145,7 +147,9 @@ TEST(InteropCyclone, CycloneClientIsAdvisedSeesEveryDisposalAndADefaultQosWriter
     }
   }
   ASSERT_TRUE(plant_rc) << "tma-plant did not finish\n" << plant.output();
-  EXPECT_EQ(*plant_rc, 0) << plant.output();
+  // Every plant aircraft landed or left (so each must be disposed of below). Its exit code
+  // also counts separation losses, the solver's business, tested in ClosedLoopDds.
+  EXPECT_NE(plant.output().find("total: 2 landed, 2 exited, 0 failed"), std::string::npos) << plant.output();
   // The plant's last disposals, and the service's answer to them, within two intervals.
   for (const auto end = Clock::now() + 2 * kWallInterval; Clock::now() < end;) client.poll(20ms);
   advisord.signal(SIGTERM);
@@ -163,17 +167,21 @@ TEST(InteropCyclone, CycloneClientIsAdvisedSeesEveryDisposalAndADefaultQosWriter
   // one update interval of their last state, and their advisories within one more.
   // Jitter allowance: a quarter interval (two 2-core processes and this one).
   const double kAllow_s = 1.25 * kWallInterval_s;
+  double slowest_s = 0;  // the slowest disposal, for the log
   for (const std::string& id : kPlantIds) {
     ASSERT_EQ(client.states.count(id), 1u) << id << " never heard";
     EXPECT_GT(advisories_for(client, id), 0u) << id;
     const auto state_gone = client.states_gone.find(id);
     ASSERT_NE(state_gone, client.states_gone.end()) << id << "'s state never disposed on the Cyclone side";
     EXPECT_EQ(state_gone->second.state, DDS_IST_NOT_ALIVE_DISPOSED) << id;
-    EXPECT_LE(seconds_between(client.states.at(id).at, state_gone->second.at), kAllow_s) << id;
+    const double state_s = seconds_between(client.states.at(id).at, state_gone->second.at);
+    EXPECT_LE(state_s, kAllow_s) << id;
     const auto advisory_gone = client.advisories_gone.find(id);
     ASSERT_NE(advisory_gone, client.advisories_gone.end()) << id << "'s advisory never disposed on the Cyclone side";
     EXPECT_EQ(advisory_gone->second.state, DDS_IST_NOT_ALIVE_DISPOSED) << id;
-    EXPECT_LE(seconds_between(state_gone->second.at, advisory_gone->second.at), kAllow_s) << id;
+    const double advisory_s = seconds_between(state_gone->second.at, advisory_gone->second.at);
+    EXPECT_LE(advisory_s, kAllow_s) << id;
+    slowest_s = std::max({slowest_s, state_s, advisory_s});
   }
   // The client's own aircraft are advised; the one that left is no longer.
   for (const OwnAircraft& a : kOwn) {
@@ -184,8 +192,12 @@ TEST(InteropCyclone, CycloneClientIsAdvisedSeesEveryDisposalAndADefaultQosWriter
     const auto gone = client.advisories_gone.find(id);
     ASSERT_NE(gone, client.advisories_gone.end()) << id << "'s advisory never disposed\n" << service_log;
     EXPECT_EQ(gone->second.state, DDS_IST_NOT_ALIVE_DISPOSED) << id;
-    EXPECT_LE(seconds_between(left.at(id), gone->second.at), kAllow_s) << id;
+    const double advisory_s = seconds_between(left.at(id), gone->second.at);
+    EXPECT_LE(advisory_s, kAllow_s) << id;
+    slowest_s = std::max(slowest_s, advisory_s);
   }
+  std::printf("slowest disposal %.3f s (one interval %.3f s); %zu advisories\n", slowest_s, kWallInterval_s,
+              client.advisories.size());
 
   // The default-QoS writer (VOLATILE, no lease, no Deadline) is either heard or reported.
   ASSERT_FALSE(client.statuses.empty());
