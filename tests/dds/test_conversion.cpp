@@ -9,12 +9,14 @@
 #include <random>
 
 #include "adapters/dds/advisory_conversion.hpp"
+#include "adapters/dds/clean_key_type.hpp"
 #include "adapters/dds/frame_conversion.hpp"
 #include "adapters/dds/heading_conversion.hpp"
 #include "adapters/dds/key_payload.hpp"
 #include "adapters/dds/state_conversion.hpp"
 #include "adapters/dds/status_conversion.hpp"
 #include "core/angles.hpp"
+#include "tma_idl/aircraft_statePubSubTypes.h"
 
 namespace tma::dds {
 namespace {
@@ -344,6 +346,25 @@ TEST(DdsKeyPayload, AKeyHashOrGarbageGivesNoId) {
   EXPECT_EQ(id_from_key_payload(unterminated), "");
   const std::uint8_t mutable_encoding[16] = {0x00, 0x03, 0x00, 0x00, 3, 0, 0, 0, 'A', 'B', 0, 0, 0, 0, 0, 0};
   EXPECT_EQ(id_from_key_payload(mutable_encoding), "");
+}
+
+// An id's key hash does not depend on the ids hashed before it (clean_key_type.hpp): a
+// short id after a long one hashes to its own CDR form, as in a fresh type support.
+TEST(DdsCleanKey, AShortIdAfterALongOneHashesAsOnItsOwn) {
+  using Type = CleanKeyType<tma_idl::AircraftStatePubSubType>;
+  tma_idl::AircraftState longer, shorter;
+  longer.id("CYCLONE03");
+  shorter.id("ARR1");
+  Type used;
+  eprosima::fastrtps::rtps::InstanceHandle_t after_long, alone;
+  ASSERT_TRUE(used.getKey(&longer, &after_long));
+  ASSERT_TRUE(used.getKey(&shorter, &after_long));
+  Type fresh;
+  ASSERT_TRUE(fresh.getKey(&shorter, &alone));
+  EXPECT_EQ(after_long, alone);
+  // Big-endian length counting the NUL, the characters, the NUL, zeros.
+  const std::uint8_t cdr[16] = {0, 0, 0, 5, 'A', 'R', 'R', '1', 0, 0, 0, 0, 0, 0, 0, 0};
+  for (std::size_t i = 0; i < 16; ++i) EXPECT_EQ(after_long.value[i], cdr[i]) << "byte " << i;
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 #include "cyclone_client.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
@@ -96,18 +95,9 @@ std::string first_non_finite(const tma_idl_Advisory& a) {
 }
 
 CycloneClient::CycloneClient(int domain, double state_deadline_s) {
-  // The key hash goes with every sample, disposal and unregistration (Cyclone leaves it out
-  // by default): Fast DDS 2.9 needs it to tell which instance a disposal is for when the
-  // key payload is over 16 bytes (ids of 8 characters or more; docs/dds-interface.md).
-  // A CYCLONEDDS_URI of the caller's (e.g. its network interfaces) is kept: Cyclone merges
-  // the comma-separated parts.
-  std::string config = "<CycloneDDS><Domain id=\"any\"><Internal><GenerateKeyhash>true</GenerateKeyhash></Internal>"
-                       "</Domain></CycloneDDS>";
-  const char* uri = std::getenv("CYCLONEDDS_URI");
-  if (uri != nullptr && *uri != '\0') config = std::string(uri) + "," + config;
-  const auto id = static_cast<dds_domainid_t>(domain);
-  domain_ = check(dds_create_domain(id, config.c_str()), "the domain");
-  participant_ = check(dds_create_participant(id, nullptr, nullptr), "a participant");
+  // Cyclone's defaults (and the caller's CYCLONEDDS_URI, e.g. its network interfaces):
+  // no key hash is sent with samples or disposals, as a third party would leave it.
+  participant_ = check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr), "a participant");
   const dds_entity_t states_topic = check(dds_create_topic(participant_, &tma_idl_AircraftState_desc, kStatesTopic, nullptr, nullptr), kStatesTopic);
   const dds_entity_t advisories_topic =
       check(dds_create_topic(participant_, &tma_idl_Advisory_desc, kAdvisoriesTopic, nullptr, nullptr), kAdvisoriesTopic);
@@ -139,7 +129,7 @@ CycloneClient::CycloneClient(int domain, double state_deadline_s) {
   }
 }
 
-CycloneClient::~CycloneClient() { dds_delete(domain_); }
+CycloneClient::~CycloneClient() { dds_delete(participant_); }
 
 void CycloneClient::poll(std::chrono::milliseconds wait) {
   dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(wait.count()));

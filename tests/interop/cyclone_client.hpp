@@ -74,7 +74,6 @@ class CycloneClient {
   void take_states();
   void take_statuses();
 
-  dds_entity_t domain_ = 0;  ///< with this client's configuration; owns the participant
   dds_entity_t participant_ = 0;
   dds_entity_t waitset_ = 0;
   dds_entity_t advisory_reader_ = 0, state_reader_ = 0, status_reader_ = 0;

@@ -70,8 +70,9 @@ tma_idl_AircraftState state_at(const OwnAircraft& a, double time_s, double flown
 
 // Clear of each other and of the plant's traffic (short_mixed.yaml: arrivals from the east
 // along y = 0..3 km below 1 km, departures climbing out to the west). CYC2 and CYCLONE03
-// leave during the run: a short id (whose key payload Fast DDS 2.9 misreads) and one of
-// 9 characters (found by its key hash).
+// leave during the run: a short id, whose key payload Fast DDS 2.9 takes for the instance
+// handle (src/adapters/dds/key_payload.hpp), and one of 9 characters, whose payload it
+// does not; their different lengths also exercise clean_key_type.hpp.
 const OwnAircraft kOwn[] = {
     {"CYC1", tma_idl_ROLE_DEPARTURE, 8000, 16000, 3000, 2500, 120, 65000, 0},
     {"CYC2", tma_idl_ROLE_DEPARTURE, 8000, -16000, 3000, 3000, 120, 65000, 180},

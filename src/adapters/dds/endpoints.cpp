@@ -22,6 +22,7 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
 #include "advisory_conversion.hpp"
+#include "clean_key_type.hpp"
 #include "domain_impl.hpp"
 #include "frame_conversion.hpp"
 #include "key_payload.hpp"
@@ -44,7 +45,7 @@ template <class Message> struct Traits;
 
 template <> struct Traits<StateMessage> {
   using Idl = tma_idl::AircraftState;
-  using PubSub = tma_idl::AircraftStatePubSubType;
+  using PubSub = CleanKeyType<tma_idl::AircraftStatePubSubType>;
   static constexpr bool keyed = true;
   static std::string id_of(const Idl& s) { return s.id().to_string(); }
   static Idl key_sample(const std::string& id) { Idl s; s.id(id); return s; }
@@ -68,7 +69,7 @@ inline void stamp_writer(StateMessage& m, const std::string& writer) { m.writer 
 
 template <> struct Traits<AdvisoryMessage> {
   using Idl = tma_idl::Advisory;
-  using PubSub = tma_idl::AdvisoryPubSubType;
+  using PubSub = CleanKeyType<tma_idl::AdvisoryPubSubType>;
   static constexpr bool keyed = true;
   static std::string id_of(const Idl& a) { return a.id().to_string(); }
   static Idl key_sample(const std::string& id) { Idl a; a.id(id); return a; }

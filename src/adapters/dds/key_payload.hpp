@@ -11,8 +11,8 @@
 /// id "CYC2" the handle became 00 01 00 03 | 05 00 00 00 | 'C' 'Y' 'C' '2' 00 ..., no
 /// instance the reader knows, so the disposal was lost and the aircraft coasted until it
 /// was dropped as stale. An id of up to 7 characters fits such a payload and is read back
-/// here; a longer one makes the payload exceed 16 bytes, Fast DDS then ignores it and keeps
-/// the key hash, which the writer must send (docs/dds-interface.md).
+/// here; with a longer one the payload exceeds 16 bytes, Fast DDS leaves the handle alone
+/// and finds the instance itself (seen with Cyclone's "CYCLONE03", sent without a key hash).
 #include <cstdint>
 #include <string>
 
