@@ -31,6 +31,16 @@ if(TMA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Fuzzing (scripts/fuzz.sh): clang's libFuzzer with the same sanitizers; every library is
+# instrumented for coverage, the tests/fuzz executables link the fuzzer's main.
+option(TMA_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(TMA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TMA_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Where the tests and examples find the shared real data (read in place, never copied).
 set(TMA_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of the shared real data")

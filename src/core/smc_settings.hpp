@@ -14,9 +14,16 @@ struct SampleSchedule {
   double base = 3.0;
   double scale = 5.0;
   double rate = 0.05;
+  /// The schedule's value before it is cut to an int (may be far beyond one, or infinite).
+  double samples_exact(int iteration) const { return std::floor(base + scale * std::exp(rate * iteration)); }
+  /// SampleSchedule(J), at most kMaxSamples: a value beyond an int's range would make the
+  /// cast undefined (a profile's check, solver_config.cpp, rejects such schedules with the
+  /// key; found by scripts/fuzz.sh: rate 0.25 gives 3.6e11 samples at J = 100).
   int samples(int iteration) const {
-    return static_cast<int>(std::floor(base + scale * std::exp(rate * iteration)));
+    const double n = samples_exact(iteration);
+    return n < static_cast<double>(kMaxSamples) ? static_cast<int>(n) : kMaxSamples;
   }
+  static constexpr int kMaxSamples = 1 << 30;
 };
 
 /// Gaussian perturbation after resampling, per step, clipped to the bounds (SPEC defaults).

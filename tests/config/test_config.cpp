@@ -59,6 +59,21 @@ TEST_F(ConfigTest, OutOfRangeValueNamesKeyAndRange) {
   EXPECT_NE(msg.find("[1, 32]"), std::string::npos) << msg;
 }
 
+// A schedule whose sample count at J_max is beyond an int (rate 0.25: 3.6e11 at J = 100) is
+// the key's error, not an undefined cast (found by scripts/fuzz.sh, solver_yaml).
+TEST_F(ConfigTest, AScheduleBeyondItsSampleLimitNamesTheKey) {
+  for (const char* rate : {"0.25", "1"}) {
+    const std::string path =
+        write("solver.yaml", std::string("smc:\n  iterations: 100\n  schedule: {base: 3, scale: 5, rate: ") + rate + "}\n");
+    const std::string msg = error_of([&] { load_solver_config(path); });
+    EXPECT_NE(msg.find("smc.schedule"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("65,535"), std::string::npos) << msg;
+  }
+  SampleSchedule huge{3.0, 5.0, 1.0};
+  EXPECT_EQ(huge.samples(10000), SampleSchedule::kMaxSamples);
+  EXPECT_EQ(SampleSchedule{}.samples(100), 745);  // the report's at J_max = 100
+}
+
 TEST_F(ConfigTest, WrongTypesAndBadChoicesAreErrors) {
   EXPECT_NE(error_of([&] { load_solver_config(write("a.yaml", "smc: {particles: many}\n")); }).find("not an integer"),
             std::string::npos);

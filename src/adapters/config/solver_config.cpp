@@ -177,7 +177,7 @@ SolverConfig read_solver_config(ConfigNode& node) {
   read_deg(per, "climb_deg", c.smc.perturbation.climb_rad, 0, 10);
   per.finish();
   smc.finish();
-  if (c.smc.schedule.samples(c.smc.iterations) > 65535) {
+  if (!(c.smc.schedule.samples_exact(c.smc.iterations) <= 65535.0)) {
     throw ConfigError(node.file(), node.key_path("smc.schedule"), "SampleSchedule(J_max) exceeds 65,535 samples");
   }
 
