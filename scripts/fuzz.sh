@@ -11,11 +11,11 @@ cd "$(dirname "$0")/.."
 seconds="${1:-120}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(traffic_text swim_flight solver_yaml airport_yaml)
+[ ${#targets[@]} -gt 0 ] || targets=(traffic_text swim_flight solver_yaml airport_yaml state_sample)
 generator=()
 command -v ninja > /dev/null && generator=(-G Ninja)
 cmake -S . -B build-fuzz "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_COMPILER=clang++ -DTMA_FUZZ=ON -DTMA_DDS=OFF -DTMA_CUDA=OFF -DTMA_BUILD_TOOLS=OFF > /dev/null
+  -DCMAKE_CXX_COMPILER=clang++ -DTMA_FUZZ=ON -DTMA_CUDA=OFF -DTMA_BUILD_TOOLS=ON > /dev/null
 cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]/#/fuzz_}"
 status=0
 for t in "${targets[@]}"; do

@@ -1,4 +1,4 @@
-// Real Fast DDS endpoints on loopback (own domain ids 111-113): samples flow in core terms,
+// Real Fast DDS endpoints on loopback (own domain ids 111-114): samples flow in core terms,
 // disposal and liveliness are reported, bounds are checked before write(), and QoS file
 // errors name the file and profile.
 #include <gtest/gtest.h>
@@ -6,9 +6,19 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <thread>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
 
 #include "adapters/dds/endpoints.hpp"
+#include "adapters/dds/state_conversion.hpp"
 #include "inbox.hpp"
+#include "tma_idl/aircraft_statePubSubTypes.h"
 
 namespace tma::dds {
 namespace {
@@ -76,6 +86,83 @@ TEST(DdsEndpoints, StatesFlowInCoreTermsAndDisposalIsReported) {
   ASSERT_TRUE(writer.dispose("AC1").ok);
   ASSERT_TRUE(gone.wait_for_count(1, 5s));
   EXPECT_EQ(gone.items()[0], "AC1");
+}
+
+/// The AircraftState type as a broken or hostile participant sends it: a sample serialized
+/// as usual, then its payload's encapsulation header overwritten (found by scripts/fuzz.sh:
+/// fastddsgen's deserialize lets Fast CDR's BadParamException out).
+class CorruptingStateType : public tma_idl::AircraftStatePubSubType {
+ public:
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    if (!tma_idl::AircraftStatePubSubType::serialize(data, payload)) return false;
+    payload->data[0] = 0x7f;  // no CDR encapsulation starts so
+    return true;
+  }
+};
+
+// A sample whose bytes are not CDR, from another participant, comes out with an empty id
+// (the service's validation rejects and counts it as malformed); the reader, and so the
+// service, goes on with every other sample (issue 22: a bad source must
+// never stop the advice for the traffic). Before, the exception from the generated type
+// went out of DataReader::take into the reader's thread and terminated the process.
+TEST(DdsEndpoints, ASampleThatIsNotCdrIsDroppedAndTheReaderGoesOn) {
+  namespace fdds = eprosima::fastdds::dds;
+  const int id = 114;
+  Domain d(domain(id));
+  Inbox<StateMessage> got;
+  ReaderHandlers<StateMessage> h;
+  h.on_sample = [&](StateMessage&& m) { got.push(std::move(m)); };
+  Reader<StateMessage> reader(d, "tma/test/corrupt", EndpointQos{"tma_states_reader", 1.0}, h);
+
+  fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
+  ASSERT_EQ(factory->load_XML_profiles_file(qos_file()), ReturnCode_t::RETCODE_OK);
+  fdds::DomainParticipant* other = factory->create_participant_with_profile(id, "tma_participant");
+  ASSERT_NE(other, nullptr);
+  fdds::TypeSupport type(new CorruptingStateType());
+  ASSERT_EQ(type.register_type(other), ReturnCode_t::RETCODE_OK);
+  fdds::Topic* topic = other->create_topic("tma/test/corrupt", type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  fdds::Publisher* publisher = other->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  ASSERT_NE(topic, nullptr);
+  ASSERT_NE(publisher, nullptr);
+  fdds::DataWriterQos q;
+  ASSERT_EQ(publisher->get_datawriter_qos_from_profile("tma_states_writer", q), ReturnCode_t::RETCODE_OK);
+  q.data_sharing().off();
+  q.deadline().period = eprosima::fastrtps::Duration_t(1.0);
+  fdds::DataWriter* corrupt = publisher->create_datawriter(topic, q);
+  ASSERT_NE(corrupt, nullptr);
+  ASSERT_TRUE(reader.wait_for_writers(1, 5s));
+  fdds::PublicationMatchedStatus matched;
+  for (int i = 0; i < 500 && (corrupt->get_publication_matched_status(matched), matched.current_count < 1); ++i) {
+    std::this_thread::sleep_for(10ms);
+  }
+  ASSERT_EQ(matched.current_count, 1) << "the corrupting writer never matched the reader";
+  tma_idl::AircraftState bad = to_idl(state("BAD1", 10.0));
+  ASSERT_TRUE(corrupt->write(&bad));
+  ASSERT_EQ(corrupt->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5.0)), ReturnCode_t::RETCODE_OK);
+  std::this_thread::sleep_for(200ms);  // the reader's thread has taken it (or tried to)
+
+  Writer<StateMessage> writer(d, "tma/test/corrupt", EndpointQos{"tma_states_writer", 1.0});
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  ASSERT_TRUE(reader.wait_for_writers(2, 5s));
+  ASSERT_TRUE(writer.write(state("GOOD1", 20.0)).ok);
+  ASSERT_TRUE(got.wait_for_count(1, 5s)) << "the good sample after the corrupt one never arrived";
+  // The corrupt one surfaces, if at all, with an empty id (the service rejects it as
+  // malformed and counts it), never as another aircraft's sample.
+  bool good = false;
+  for (const StateMessage& m : got.items()) {
+    good |= m.id == "GOOD1";
+    if (m.id != "GOOD1") {
+      EXPECT_EQ(m.id, "") << "a corrupt sample passed for an aircraft";
+    }
+  }
+  if (!good) {
+    ASSERT_TRUE(got.wait_for_count(2, 5s));
+    EXPECT_EQ(got.items()[1].id, "GOOD1");
+  }
+  publisher->delete_datawriter(corrupt);
+  other->delete_publisher(publisher);
+  other->delete_topic(topic);
+  factory->delete_participant(other);
 }
 
 TEST(DdsEndpoints, OversizedAdvisoryIsRefusedBeforeWrite) {

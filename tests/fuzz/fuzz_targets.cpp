@@ -18,6 +18,16 @@
 #include "adapters/traffic/swim_altitude.hpp"
 #include "adapters/traffic/utc_time.hpp"
 
+#ifdef TMA_FUZZ_DDS
+#include <cstring>
+
+#include "adapters/dds/decode_or_drop.hpp"
+#include "adapters/dds/state_conversion.hpp"
+#include "service/plausibility.hpp"
+#include "service/sample_validation.hpp"
+#include "tma_idl/aircraft_statePubSubTypes.h"
+#endif
+
 namespace tma::fuzz {
 namespace {
 
@@ -96,13 +106,33 @@ int airport_yaml(const std::uint8_t* data, std::size_t size) {
   return 0;
 }
 
+#ifdef TMA_FUZZ_DDS
+int state_sample(const std::uint8_t* data, std::size_t size) {
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
+  if (size > 0) std::memcpy(payload.data, data, size);
+  payload.length = static_cast<std::uint32_t>(size);
+  dds::DecodeOrDrop<tma_idl::AircraftStatePubSubType> type;  // as the states reader decodes it
+  tma_idl::AircraftState sample;
+  if (!type.deserialize(&payload, &sample)) return 0;  // not a sample: Fast DDS drops it
+  const dds::StateMessage m = dds::from_idl(sample);
+  (void)dds::check_bounds(m);
+  (void)service::check_sample_values(m, service::SampleLimits{});
+  (void)service::check_plausibility(m, 0.78, service::PlausibilityLimits{});
+  return 0;
+}
+#endif
+
 void remove_scratch_files() { fs::remove_all(scratch_dir()); }
 
 const std::vector<Target>& targets() {
   static const std::vector<Target> all = {{"traffic_text", traffic_text},
                                           {"swim_flight", swim_flight},
                                           {"solver_yaml", solver_yaml},
-                                          {"airport_yaml", airport_yaml}};
+                                          {"airport_yaml", airport_yaml},
+#ifdef TMA_FUZZ_DDS
+                                          {"state_sample", state_sample},
+#endif
+  };
   return all;
 }
 

@@ -27,6 +27,12 @@ int solver_yaml(const std::uint8_t* data, std::size_t size);
 /// An airport file (config/airports/*.yaml).
 int airport_yaml(const std::uint8_t* data, std::size_t size);
 
+/// An AircraftState sample as any DDS participant may send it: the bytes as its serialized
+/// payload (CDR with its encapsulation header), decoded by the generated type, converted
+/// and checked as the states reader and the traffic picture check every sample (IDL
+/// bounds, value ranges, plausibility). Built with the DDS adapters only (TMA_DDS).
+int state_sample(const std::uint8_t* data, std::size_t size);
+
 struct Target {
   const char* name;  ///< also the corpus folder, tests/fuzz/corpus/<name>
   int (*run)(const std::uint8_t*, std::size_t);

@@ -23,6 +23,7 @@
 
 #include "advisory_conversion.hpp"
 #include "clean_key_type.hpp"
+#include "decode_or_drop.hpp"
 #include "domain_impl.hpp"
 #include "frame_conversion.hpp"
 #include "key_payload.hpp"
@@ -45,7 +46,7 @@ template <class Message> struct Traits;
 
 template <> struct Traits<StateMessage> {
   using Idl = tma_idl::AircraftState;
-  using PubSub = CleanKeyType<tma_idl::AircraftStatePubSubType>;
+  using PubSub = CleanKeyType<DecodeOrDrop<tma_idl::AircraftStatePubSubType>>;
   static constexpr bool keyed = true;
   static std::string id_of(const Idl& s) { return s.id().to_string(); }
   static Idl key_sample(const std::string& id) { Idl s; s.id(id); return s; }
@@ -69,7 +70,7 @@ inline void stamp_writer(StateMessage& m, const std::string& writer) { m.writer 
 
 template <> struct Traits<AdvisoryMessage> {
   using Idl = tma_idl::Advisory;
-  using PubSub = CleanKeyType<tma_idl::AdvisoryPubSubType>;
+  using PubSub = CleanKeyType<DecodeOrDrop<tma_idl::AdvisoryPubSubType>>;
   static constexpr bool keyed = true;
   static std::string id_of(const Idl& a) { return a.id().to_string(); }
   static Idl key_sample(const std::string& id) { Idl a; a.id(id); return a; }
@@ -77,7 +78,7 @@ template <> struct Traits<AdvisoryMessage> {
 
 template <> struct Traits<FrameMessage> {
   using Idl = tma_idl::SurveillanceFrame;
-  using PubSub = tma_idl::SurveillanceFramePubSubType;
+  using PubSub = DecodeOrDrop<tma_idl::SurveillanceFramePubSubType>;
   static constexpr bool keyed = false;
   static std::string id_of(const Idl&) { return {}; }
   static Idl key_sample(const std::string&) { return {}; }
@@ -85,7 +86,7 @@ template <> struct Traits<FrameMessage> {
 
 template <> struct Traits<StatusMessage> {
   using Idl = tma_idl::ServiceStatus;
-  using PubSub = tma_idl::ServiceStatusPubSubType;
+  using PubSub = DecodeOrDrop<tma_idl::ServiceStatusPubSubType>;
   static constexpr bool keyed = false;
   static std::string id_of(const Idl&) { return {}; }
   static Idl key_sample(const std::string&) { return {}; }
