@@ -35,6 +35,7 @@ void run_live(const DisplayOptions& o, EventHub& hub, service::StopSignal& stop)
   dds::ReaderHandlers<dds::StateMessage> sh;
   sh.on_sample = [&book](dds::StateMessage&& s) { book.on_state(std::move(s), LiveBook::Clock::now()); };
   sh.on_disposed = [&book](const std::string& id) { book.on_state_disposed(id); };
+  sh.on_matched = [](int writers) { spdlog::info("live: states from {} writer(s)", writers); };
   dds::EndpointQos states_qos{"tma_states_reader", std::nullopt};
   states_qos.recycle_when_full = true;  // as the service: a source flooding new ids cannot fill it for good
   dds::Reader<dds::StateMessage> states(domain, cfg.dds.topics.states, states_qos, sh);
@@ -42,6 +43,7 @@ void run_live(const DisplayOptions& o, EventHub& hub, service::StopSignal& stop)
   dds::ReaderHandlers<dds::AdvisoryMessage> ah;
   ah.on_sample = [&book](dds::AdvisoryMessage&& a) { book.on_advisory(std::move(a)); };
   ah.on_disposed = [&book](const std::string& id) { book.on_advisory_disposed(id); };
+  ah.on_matched = [](int writers) { spdlog::info("live: advisories from {} writer(s)", writers); };
   ah.on_liveliness = [](int alive) {
     if (alive == 0) spdlog::warn("the advisory service is gone (liveliness lost)");
     else spdlog::info("advisory service alive ({} writer{})", alive, alive == 1 ? "" : "s");
@@ -51,6 +53,7 @@ void run_live(const DisplayOptions& o, EventHub& hub, service::StopSignal& stop)
 
   dds::ReaderHandlers<dds::StatusMessage> th;
   th.on_sample = [&book](dds::StatusMessage&& s) { book.on_status(std::move(s)); };
+  th.on_matched = [](int writers) { spdlog::info("live: status from {} writer(s)", writers); };
   dds::Reader<dds::StatusMessage> status(domain, cfg.dds.topics.status, dds::EndpointQos{"tma_status_reader", std::nullopt},
                                          th);
   spdlog::info("live: domain {}, topics {}, {}, {}; interval {} s at rate {} ({:.3f} s wall)", cfg.dds.domain,

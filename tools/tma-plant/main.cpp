@@ -39,6 +39,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.01, 1000.0))->capture_default_str();
   app.add_flag("--lockstep", o.lockstep, "wait for each update's advisories (reproduces tma-sim exactly)");
   app.add_option("--wait-service", o.wait_service_s, "seconds to wait for the service at start")->capture_default_str();
+  app.add_option("--wait-readers", o.wait_readers,
+                 "readers of the states to wait for at start: the service, and displays or recorders that must "
+                 "see the first state")
+      ->check(CLI::Range(1, 64))->capture_default_str();
   app.add_option("--step-timeout", o.step_timeout_s, "lockstep: seconds to wait for one update")->capture_default_str();
   app.add_option("--states-topic", o.topics.states)->capture_default_str();
   app.add_option("--frames-topic", o.topics.frames)->capture_default_str();

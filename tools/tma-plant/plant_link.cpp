@@ -46,10 +46,10 @@ PlantLink::~PlantLink() {
   domain_.reset();
 }
 
-bool PlantLink::wait_for_service(milliseconds timeout, bool lockstep) {
+bool PlantLink::wait_for_service(milliseconds timeout, bool lockstep, int state_readers) {
   const auto until = steady_clock::now() + timeout;
   auto left = [&] { return std::max(milliseconds(0), duration_cast<milliseconds>(until - steady_clock::now())); };
-  return states_->wait_for_readers(1, left()) && (!lockstep || frames_->wait_for_readers(1, left())) &&
+  return states_->wait_for_readers(state_readers, left()) && (!lockstep || frames_->wait_for_readers(1, left())) &&
          advisories_->wait_for_writers(1, left()) && status_->wait_for_writers(1, left());
 }
 

@@ -24,8 +24,9 @@ class PlantLink {
   PlantLink& operator=(const PlantLink&) = delete;
 
   /// Waits until the service reads our states (and frames, in lockstep) and writes
-  /// advisories and status.
-  bool wait_for_service(std::chrono::milliseconds timeout, bool lockstep);
+  /// advisories and status; `state_readers`: readers of the states to wait for (the
+  /// service and any display or recorder that must see the first state).
+  bool wait_for_service(std::chrono::milliseconds timeout, bool lockstep, int state_readers);
 
   dds::Writer<dds::StateMessage>& states() { return *states_; }
   dds::Writer<dds::FrameMessage>& frames() { return *frames_; }

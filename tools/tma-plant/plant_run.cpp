@@ -87,8 +87,10 @@ PlantRunResult run_plant(const PlantSetup& setup, const PlantRunOptions& o, serv
   const geodesy::LocalFrame frame = geodesy::make_local_frame(setup.airport);
   spdlog::info("tma-plant: scenario {} ({} aircraft), {} on domain {}, waiting for the service", setup.scenario.name,
                setup.scenario.aircraft.size(), o.lockstep ? "lockstep" : fmt::format("rate {}", o.rate), o.domain);
-  if (!link.wait_for_service(duration_cast<milliseconds>(duration<double>(o.wait_service_s)), o.lockstep)) {
-    spdlog::error("no advisory service matched within {} s on domain {}", o.wait_service_s, o.domain);
+  if (!link.wait_for_service(duration_cast<milliseconds>(duration<double>(o.wait_service_s)), o.lockstep,
+                             o.wait_readers)) {
+    spdlog::error("no advisory service (and {} reader(s) of the states) matched within {} s on domain {}",
+                  o.wait_readers, o.wait_service_s, o.domain);
     run.service_found = false;
     return run;
   }

@@ -29,6 +29,9 @@ struct PlantRunOptions {
   bool lockstep = false;
   double rate = 1.0;                ///< real time: K times faster than real time
   double wait_service_s = 30.0;     ///< at start: how long to wait for the service to match
+  /// At start: readers of the states topic to wait for (the service, and displays or
+  /// recorders that must see the first state).
+  int wait_readers = 1;
   double step_timeout_s = 120.0;    ///< lockstep: how long to wait for one update's advisories
   bool quiet = false;               ///< no per-step lines
 };

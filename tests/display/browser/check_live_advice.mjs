@@ -17,7 +17,7 @@
 // Exit 0 when all hold, 1 with the reasons, 2 on a setup error. Run by test_display_browser.
 import path from "node:path";
 import { chromium } from "playwright-core";
-import { Children, cpuSeconds, displayUrl, finish, parseArgs, runCheck, readCsv, sleep, waitConnected } from "./live_common.mjs";
+import { Children, cpuSeconds, displayUrl, finish, parseArgs, runCheck, readCsv, sleep, waitConnected, waitLog } from "./live_common.mjs";
 
 const a = parseArgs("check_live_advice", { domain: "150" }, ["display", "advisord", "plant", "source", "out"]);
 const cfg = path.join(a.source, "config/service/test/advisord.yaml");
@@ -50,9 +50,13 @@ async function main() {
     page.on("pageerror", (e) => failures.push(`page error: ${e.message}`));
     await page.goto(url);
     await waitConnected(page, 15000);
+    // The conflict is predicted in the first update only: the display must read the
+    // service's advisories and status before it (each topic's endpoints match on their own,
+    // late under load), and the plant starts when the display reads its states too.
+    await waitLog(a.out, "display", [/advisories from 1 writer/, /status from 1 writer/], 15000);
     const cpu0 = cpuSeconds(display.pid), wall0 = Date.now();
     const plant = children.start("plant", a.plant, [scenario, "--domain", a.domain, "--rate", "20", "--quiet",
-                                                    "--out", path.join(a.out, "plant")]);
+                                                    "--wait-readers", "2", "--out", path.join(a.out, "plant")]);
     const plantDone = new Promise((r) => plant.on("exit", (code) => r(code)));
     let conflictShot = false;
     const until = Date.now() + 60000;

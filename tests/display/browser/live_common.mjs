@@ -58,6 +58,19 @@ export async function displayUrl(outDir) {
   throw new Error("tma-display printed no URL in 10 s (see display.log)");
 }
 
+/** Waits until OUT/NAME.log matches every pattern; throws after timeoutMs naming those missing. */
+export async function waitLog(outDir, name, patterns, timeoutMs) {
+  const t0 = Date.now();
+  let missing = patterns;
+  while (Date.now() - t0 < timeoutMs) {
+    const log = readFileSync(path.join(outDir, `${name}.log`), "utf8");
+    missing = patterns.filter((p) => !p.test(log));
+    if (!missing.length) return;
+    await sleep(50);
+  }
+  throw new Error(`${name}.log has no ${missing.join(", ")} after ${timeoutMs} ms`);
+}
+
 /** utime + stime of a process (/proc/PID/stat, in clock ticks of 1/100 s), in seconds. */
 export function cpuSeconds(pid) {
   const f = readFileSync(`/proc/${pid}/stat`, "utf8").split(") ")[1].split(" ");
