@@ -11,6 +11,7 @@ add_library(tma_core STATIC
   fuel_step.cpp
   local_linear_smoother.cpp
   reference_flight.cpp
+  landing_sequence.cpp
   mpc_controller.cpp
   pchip.cpp
   performance.cpp

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "airport.hpp"
+#include "landing_sequence.hpp"
 #include "objective.hpp"
 #include "rollout_backend.hpp"
 #include "smc_optimiser.hpp"
@@ -27,6 +28,7 @@ struct ActiveAircraft {
   real desired_bearing_rad = 0;  ///< departures, CCW from east
   real target_alt_m = 10000.0f;
   real target_tas_mps = 128.6f;
+  bool emergency = false;  ///< declared: first in the landing sequence (landing_sequence.hpp)
 };
 
 /// The advice for one aircraft.
@@ -37,6 +39,8 @@ struct AircraftPlan {
   CostBreakdown costs;                    ///< per-term costs of the nominal prediction
   bool feasible = false;                  ///< nonzero weight in the chosen particle
   bool predicted_landing = false;
+  /// Arrivals, with the landing sequence on: its place, times in s from this update.
+  std::optional<SequenceSlot> sequence;
 };
 
 struct UpdateResult {
@@ -61,7 +65,13 @@ class MpcController {
 
   /// Forgets every previous plan: the next update warm-starts nobody, as the first one (a
   /// new run of a lockstep source, whose aircraft may have the last run's ids).
-  void forget_plans() { previous_.clear(); }
+  void forget_plans() {
+    previous_.clear();
+    if (sequencer_) sequencer_->clear();
+  }
+
+  /// Turns the landing sequence on (settings.enabled) or off; see landing_sequence.hpp.
+  void set_sequencing(const SequencingSettings& settings);
 
   /// The previous plan of an aircraft shifted by `steps` (last control repeated), if any.
   std::optional<std::vector<Control>> shifted_plan(const std::string& id, int steps) const;
@@ -78,6 +88,12 @@ class MpcController {
   WindField wind_;  ///< built once: its Cholesky factors serve every update
   std::unique_ptr<RolloutBackend> backend_;
   std::map<std::string, std::vector<Control>> previous_;
+  std::optional<LandingSequencer> sequencer_;
+
+  /// Each arrival's place in the landing sequence at `now_s` (empty when it is off), and
+  /// the distance to go each task's path must have for it (problem.sequence_distance_m).
+  std::vector<std::optional<SequenceSlot>> sequence_arrivals(const std::vector<ActiveAircraft>& aircraft, real now_s,
+                                                             std::vector<real>& sequence_distance_m);
 };
 
 } // namespace tma

@@ -70,14 +70,17 @@ inline real join_limit_m(const RunwayFrame& f, real tma_radius_m, real turn_radi
 /// How far to move the join point out for an aircraft at p (runway frame), heading chi
 /// (runway frame), at height z and true airspeed v, flying `profile`; `limit_m` bounds the
 /// moved join point's distance from the threshold (the TMA). 0 where stretching is off,
-/// not needed or not possible.
+/// not needed or not possible. `sequence_distance_m`: the distance to go the landing
+/// sequence asks for (landing_sequence.hpp: a delay to absorb), 0 for none; the path is
+/// stretched to the longer of it and the height's need.
 inline real join_extension_m(RunwayPoint p, real chi_runway_rad, real z_m, real tas_mps, const ApproachProfile& profile,
-                             const FlowFieldSettings& f, real limit_m) {
+                             const FlowFieldSettings& f, real limit_m, real sequence_distance_m = 0.0f) {
   if (f.kind != FlowKind::Intercept || f.stretch_max_m <= 0.0f) return 0.0f;
   if (on_final_approach_course(p, chi_runway_rad, f)) return 0.0f;
   const real excess_v2 = tas_mps * tas_mps - profile.entry_tas_mps * profile.entry_tas_mps;
   const real energy_z_m = z_m + (excess_v2 > 0.0f ? excess_v2 / (2.0f * 9.80665f) : 0.0f);
-  const real needed_m = shortest_distance_from_height_m(profile, energy_z_m - f.stretch_tolerance_m);
+  const real needed_m =
+      std::fmax(shortest_distance_from_height_m(profile, energy_z_m - f.stretch_tolerance_m), sequence_distance_m);
   // From the nominal join point, whatever extension `f` carries now (the reference flight
   // passes its own back in: measured against that, the longest path gained nothing over
   // itself and the stretch flipped between it and 0 every other time).

@@ -90,7 +90,7 @@ std::vector<ActiveAircraft> Plant::active() const {
   for (std::size_t i : flying_) {
     const ScenarioAircraft& a = scenario_.aircraft[i];
     active.push_back(ActiveAircraft{a.id, a.role, state_[i], a.perf_index, a.desired_bearing_rad,
-                                    a.target_alt_m, a.target_tas_mps});
+                                    a.target_alt_m, a.target_tas_mps, a.emergency});
   }
   return active;
 }

@@ -19,6 +19,7 @@ struct ScenarioAircraft {
   real desired_bearing_rad = 0;  ///< departures, CCW from east
   real target_alt_m = 10000.0f;
   real target_tas_mps = 128.6f;
+  bool emergency = false;  ///< declared: first in the landing sequence
 };
 
 struct Scenario {

@@ -75,7 +75,9 @@ ApproachProfile approach_profile_for(const PerformanceParams& perf, const ModelS
 
 void prepare_tasks(SmcProblem& problem) {
   const ModelSettings& m = problem.model;
-  for (AircraftTask& t : problem.tasks) {
+  for (std::size_t i = 0; i < problem.tasks.size(); ++i) {
+    AircraftTask& t = problem.tasks[i];
+    const real sequence_distance_m = i < problem.sequence_distance_m.size() ? problem.sequence_distance_m[i] : 0.0f;
     const PerformanceParams& p = problem.perf.at(static_cast<std::size_t>(t.perf_index));
     const ThrustLimits lim = thrust_limits(p, t.initial.tas_mps, t.initial.z_m);
     t.fuel_max_kg = static_cast<real>(m.horizon) * m.dt_s * fuel_flow_kgps(p, lim.max_n);
@@ -99,7 +101,8 @@ void prepare_tasks(SmcProblem& problem) {
       t.join_extension_m = join_extension_m(to_runway_frame(rwy, t.initial.x_m, t.initial.y_m),
                                             to_runway_heading(rwy, t.initial.chi_rad), t.initial.z_m,
                                             t.initial.tas_mps, t.profile, m.flow,
-                                            join_limit_m(rwy, m.tma_radius_m, m.flow.turn_radius_m));
+                                            join_limit_m(rwy, m.tma_radius_m, m.flow.turn_radius_m),
+                                            sequence_distance_m);
       t.start_distance_m =
           flow_sample_at(rwy, task_flow_field(m.flow, t), t.initial.x_m, t.initial.y_m).distance_m;
       // Far below its profile (a missed approach, a long wait for traffic), an arrival may

@@ -16,6 +16,9 @@ struct SmcProblem {
   RunwayFrame arrival_runway;
   WindField wind;          ///< owns the arrays view().wind points to
   real start_time_s = 0;   ///< ProblemView::start_time_s
+  /// Per task (empty: none): the distance to go the landing sequence asks of an arrival
+  /// (landing_sequence.hpp), to which prepare_tasks stretches its path; 0 for none.
+  std::vector<real> sequence_distance_m;
 
   int n_aircraft() const { return static_cast<int>(tasks.size()); }
   ProblemView view() const {

@@ -18,8 +18,9 @@ constexpr double kMpsToFpm = 60.0 / 0.3048;
 }  // namespace
 
 AdvisoryBuilder::AdvisoryBuilder(const ModelSettings& model, std::vector<PerformanceParams> perf_table,
-                                 RunwayFrame arrival_runway, const WindSettings& wind)
-    : model_(model), perf_(std::move(perf_table)), arrival_rwy_(arrival_runway), wind_(wind, model) {}
+                                 RunwayFrame arrival_runway, std::string arrival_runway_name, const WindSettings& wind)
+    : model_(model), perf_(std::move(perf_table)), arrival_rwy_(arrival_runway),
+      arrival_runway_name_(std::move(arrival_runway_name)), wind_(wind, model) {}
 
 const PerformanceParams& AdvisoryBuilder::perf(const Track& t) const {
   return perf_.at(static_cast<std::size_t>(t.type.perf_index));
@@ -71,6 +72,15 @@ dds::AdvisoryMessage AdvisoryBuilder::solved(const Track& t, const AircraftPlan&
   a.flags.no_feasible_plan = !plan.feasible;
   a.flags.stopped_early = result.stopped_early;
   a.iterations = result.iterations_done;
+  if (plan.sequence) {
+    const SequenceSlot& s = *plan.sequence;
+    a.landing.number = s.number;
+    a.landing.runway = arrival_runway_name_;
+    a.landing.threshold_time_s = t.time_s + static_cast<double>(s.target_s);
+    a.landing.delay_s = std::max(0.0, static_cast<double>(s.target_s - s.eta_s));
+    a.landing.wake_category = wake_category_name(s.wake)[0];
+    a.landing.priority = s.priority;
+  }
   return a;
 }
 

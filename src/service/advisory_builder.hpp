@@ -6,6 +6,7 @@
 /// and the controller's terms (heading, altitude, speed, vertical rate for the next interval).
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "adapters/dds/messages.hpp"
@@ -17,8 +18,9 @@ namespace tma::service {
 
 class AdvisoryBuilder {
  public:
+  /// `arrival_runway_name`: the designator the landing sequence's slots carry.
   AdvisoryBuilder(const ModelSettings& model, std::vector<PerformanceParams> perf_table, RunwayFrame arrival_runway,
-                  const WindSettings& wind);
+                  std::string arrival_runway_name, const WindSettings& wind);
 
   /// From this update's plan for the aircraft.
   dds::AdvisoryMessage solved(const Track& t, const AircraftPlan& plan, std::uint32_t update,
@@ -50,6 +52,7 @@ class AdvisoryBuilder {
   ModelSettings model_;
   std::vector<PerformanceParams> perf_;
   RunwayFrame arrival_rwy_;
+  std::string arrival_runway_name_;
   WindField wind_;  ///< only its nominal part: fallback predictions use the forecast
 };
 

@@ -40,8 +40,10 @@ AdvisoryService::AdvisoryService(ServiceConfig config, ServiceOptions options, S
   const RunwayFrame arrival_rwy = config_.airport.runway(config_.airport.arrival_runway).frame();
   auto controller = std::make_unique<MpcController>(model, config_.solver.smc, types_.table(), arrival_rwy, config_.wind,
                                                     make_backend(config_.solver));
+  controller->set_sequencing(config_.solver.sequencing);
   worker_ = std::make_unique<SolveWorker>(std::move(controller));
-  builder_ = std::make_unique<AdvisoryBuilder>(model, types_.table(), arrival_rwy, config_.wind);
+  builder_ = std::make_unique<AdvisoryBuilder>(model, types_.table(), arrival_rwy, config_.airport.arrival_runway,
+                                               config_.wind);
 
   PictureSettings picture = config_.picture;
   picture.hold_for_restart = config_.clock.mode == ClockMode::Lockstep;  // for restart_run

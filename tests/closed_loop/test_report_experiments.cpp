@@ -53,6 +53,29 @@ TEST(ReportExperiments, LowFuelPairBothLandSeparatedWithFuelLeft) {
   }
 }
 
+// With the landing sequence (runway management, issue 18 item 4) the low-fuel aircraft
+// lands first: the pair's estimates at the threshold are equal (mirror images), so without
+// its priority the sequence would put HIGHFUEL first (equal estimates go by id). The other
+// waits on a stretched path, not in a loop: it burns at most 1.5 times its reference
+// flight's fuel (without the sequence, on this profile, the second looped near the join
+// point and burnt 2-3 times it).
+TEST(ReportExperiments, WithTheLandingSequenceTheLowFuelAircraftLandsFirstAndTheOtherWaitsWithoutALoop) {
+  for (std::uint64_t seed : {1u, 2u}) {
+    SimOptions o = options("low_fuel_pair.yaml", seed);
+    o.solver.sequencing = true;
+    const SimResult r = simulate(o, nullptr);
+    EXPECT_EQ(r.separation_losses, 0) << "seed " << seed;
+    const AircraftResult& low = find(r, "LOWFUEL");
+    const AircraftResult& high = find(r, "HIGHFUEL");
+    ASSERT_EQ(low.outcome, Outcome::Landed) << "seed " << seed << " " << low.failure;
+    ASSERT_EQ(high.outcome, Outcome::Landed) << "seed " << seed << " " << high.failure;
+    EXPECT_LT(low.finish_step, high.finish_step) << "seed " << seed;
+    ASSERT_TRUE(high.reference.reached);
+    EXPECT_LT(high.fuel_kg, 1.5 * high.reference.fuel_kg) << "seed " << seed;
+    EXPECT_LT(low.min_distance_m, 2.0 * 5556.0) << "seed " << seed;
+  }
+}
+
 // The first 8 of the 24 congested arrivals (entering over the first 27 steps from all
 // round the boundary): all land, none loses separation or leaves its envelope.
 TEST(ReportExperiments, FirstCongestedArrivalsAllLandSeparated) {

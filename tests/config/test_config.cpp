@@ -74,6 +74,31 @@ TEST_F(ConfigTest, AScheduleBeyondItsSampleLimitNamesTheKey) {
   EXPECT_EQ(SampleSchedule{}.samples(100), 745);  // the report's at J_max = 100
 }
 
+// The landing sequence flies its delays as stretched paths: asked of a profile without them
+// (in the file or on a command line) it is an error that says so, not a setting that does
+// nothing; out of range, the key and its range.
+TEST_F(ConfigTest, TheLandingSequenceNeedsPathStretchingAndNamesItsKeys) {
+  const std::string no_stretch = write("seq.yaml", "sequencing: {enabled: true}\n");
+  std::string msg = error_of([&] { load_solver_config(no_stretch); });
+  EXPECT_NE(msg.find("sequencing.enabled"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("stretch_max_m"), std::string::npos) << msg;
+  SolverConfig plain;
+  SolverOverrides on;
+  on.sequencing = true;
+  try {
+    apply_solver_overrides(on, plain);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--sequencing on"), std::string::npos) << e.what();
+  }
+  msg = error_of([&] { load_solver_config(write("seq2.yaml", "sequencing: {spacing_buffer: 3}\n")); });
+  EXPECT_NE(msg.find("sequencing.spacing_buffer"), std::string::npos) << msg;
+  const SolverConfig test = load_solver_config(std::string(TMA_SOURCE_DIR) + "/config/solver/test.yaml");
+  SolverConfig with = test;
+  apply_solver_overrides(on, with);
+  EXPECT_TRUE(with.sequencing.enabled);
+}
+
 TEST_F(ConfigTest, WrongTypesAndBadChoicesAreErrors) {
   EXPECT_NE(error_of([&] { load_solver_config(write("a.yaml", "smc: {particles: many}\n")); }).find("not an integer"),
             std::string::npos);

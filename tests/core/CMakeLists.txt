@@ -12,6 +12,7 @@ tma_add_test(test_core
     test_fuel_estimates.cpp
     test_intercept_field.cpp
     test_path_stretch.cpp
+    test_landing_sequence.cpp
     test_departure_energy.cpp
     test_approach_profile.cpp
     test_infeasible.cpp

@@ -171,6 +171,12 @@ AdvisoryMessage sample_advisory(int steps) {
   a.flags.coasted = true;
   a.iterations = 16;
   a.performance_type = "A320";
+  a.landing.number = 3;
+  a.landing.runway = "28R";
+  a.landing.threshold_time_s = 1234.5;
+  a.landing.delay_s = 96.25;
+  a.landing.wake_category = 'H';
+  a.landing.priority = SequencePriority::LowFuel;
   return a;
 }
 
@@ -201,6 +207,19 @@ TEST(DdsAdvisoryConversion, RoundTripIsExactAndNextIsTheFirstStep) {
   EXPECT_FALSE(b.flags.no_feasible_plan);
   EXPECT_EQ(b.iterations, 16);
   EXPECT_EQ(b.performance_type, "A320");
+  EXPECT_EQ(b.landing.number, 3);
+  EXPECT_EQ(b.landing.runway, "28R");
+  EXPECT_EQ(b.landing.threshold_time_s, 1234.5);
+  EXPECT_EQ(b.landing.delay_s, 96.25);
+  EXPECT_EQ(b.landing.wake_category, 'H');
+  EXPECT_EQ(b.landing.priority, SequencePriority::LowFuel);
+}
+
+// A runway designator beyond the IDL's 8 characters cannot be written: named, not cut.
+TEST(DdsAdvisoryConversion, ALandingRunwayNameBeyondItsBoundIsNamed) {
+  AdvisoryMessage a = sample_advisory(2);
+  a.landing.runway = "RUNWAY28RX";
+  EXPECT_NE(check_bounds(a).find("landing.runway"), std::string::npos) << check_bounds(a);
 }
 
 // A throttle below 0 is the speed brakes at idle (core Control): on the wire the throttle

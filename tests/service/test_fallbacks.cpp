@@ -63,7 +63,7 @@ class BuilderTest : public ::testing::Test {
     w.kind = WindKind::None;
     return w;
   }();
-  AdvisoryBuilder builder{model, {a320_performance()}, airport.runway("27").frame(), calm};
+  AdvisoryBuilder builder{model, {a320_performance()}, airport.runway("27").frame(), "27", calm};
 
   real hold_throttle(const Track& t) const { return builder.hold(t).front().throttle; }
   Track cruising(const std::string& id, real x_m) const {

@@ -10,6 +10,9 @@ void add_solver_overrides(CLI::App& app, config::SolverOverrides& o) {
       ->check(CLI::Range(0, 1024));
   app.add_option("--backend", o.backend, "auto | cpu | cuda (overrides the profile)")
       ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
+  app.add_option("--sequencing", o.sequencing,
+                 "on | off: the landing sequence, arrivals spaced at the threshold by wake category, low fuel "
+                 "and emergencies first (overrides the profile's sequencing.enabled)");
 }
 
 } // namespace tma::tools

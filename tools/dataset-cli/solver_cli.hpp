@@ -1,7 +1,8 @@
 #pragma once
 /// @file solver_cli.hpp
 /// @brief The solver overrides on a tool's command line (tma-sim, tma-refly and, through
-/// tma-refly's options, tma-study): --seed, --particles, --iterations, --threads, --backend.
+/// tma-refly's options, tma-study): --seed, --particles, --iterations, --threads, --backend,
+/// --sequencing.
 #include <CLI/CLI.hpp>
 
 #include "adapters/config/solver_config.hpp"

@@ -127,6 +127,7 @@ SimResult simulate_loaded(const SimOptions& o, const LoadedRun& run_cfg, std::os
   std::size_t solve_count = 0;
   for (const Scenario& run : runs) {
     MpcController controller(model, solver.smc, types.table(), arrival_rwy, sc.wind, make_backend(solver, backend_name));
+    controller.set_sequencing(solver.sequencing);
     auto on_step = [&](const StepLog& l) {
       if (o.on_step) o.on_step(l);
       if (progress == nullptr) return;

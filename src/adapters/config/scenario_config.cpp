@@ -57,6 +57,10 @@ ScenarioConfig load_scenario_config(const std::string& path, const ModelSettings
     s.entry_step = static_cast<int>(a.integer("entry_step", 0, 0, 100000));
     s.target_alt_m = static_cast<real>(a.number("target_altitude_m", s.target_alt_m, 500, 15000));
     s.target_tas_mps = static_cast<real>(a.number("target_tas_mps", s.target_tas_mps, 60, 300));
+    s.emergency = a.boolean("emergency", false);
+    if (s.emergency && s.role != Role::Arrival) {
+      throw ConfigError(path, a.key_path("emergency"), "only an arrival can declare an emergency (it lands first)");
+    }
     if (s.role == Role::Departure) {
       s.desired_bearing_rad = compass_deg_to_chi(static_cast<real>(a.required_number("desired_bearing_deg", 0, 360)));
     }

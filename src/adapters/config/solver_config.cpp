@@ -1,5 +1,7 @@
 #include "solver_config.hpp"
 
+#include <stdexcept>
+
 #include "core/constants.hpp"
 
 namespace tma::config {
@@ -144,6 +146,26 @@ void read_scales(ConfigNode n, CostScales& s) {
   n.finish();
 }
 
+void read_sequencing(ConfigNode n, SequencingSettings& s) {
+  s.enabled = n.boolean("enabled", s.enabled);
+  read_in_units(n, "radar_minimum_nm", s.radar_minimum_m, 1852.0f, 2, 10);
+  read_real(n, "spacing_buffer", s.spacing_buffer, 1, 2);
+  read_real(n, "runway_occupancy_s", s.runway_occupancy_s, 0, 300);
+  read_real(n, "freeze_s", s.freeze_s, 0, 3600);
+  read_real(n, "resequence_margin_s", s.resequence_margin_s, 0, 600);
+  read_real(n, "missed_slot_s", s.missed_slot_s, 10, 3600);
+  read_real(n, "low_fuel_reserve_min", s.low_fuel_reserve_min, 0, 120);
+  n.finish();
+}
+
+/// The sequence's delays are flown as stretched paths.
+bool sequencing_possible(const ModelSettings& m) {
+  return m.flow.kind == FlowKind::Intercept && m.flow.stretch_max_m > 0.0f && m.profile.enabled;
+}
+const char* const kSequencingNeeds =
+    "needs the intercept flow field with path stretching (model.flow_field.kind intercept, stretch_max_m > 0) "
+    "and the reference profile (model.reference_profile.enabled): the sequence's delays are flown as stretched paths";
+
 }  // namespace
 
 SolverConfig read_solver_config(ConfigNode& node) {
@@ -199,6 +221,10 @@ SolverConfig read_solver_config(ConfigNode& node) {
   read_departure_fuel(model.child("departure_fuel"), c.model.departure_fuel);
   read_smoothness(model.child("smoothness_scales"), c.model.smoothness);
   model.finish();
+  read_sequencing(node.child("sequencing"), c.sequencing);
+  if (c.sequencing.enabled && !sequencing_possible(c.model)) {
+    throw ConfigError(node.file(), node.key_path("sequencing.enabled"), kSequencingNeeds);
+  }
   if (c.model.flow.kind == FlowKind::Intercept && c.model.flow.join_distance_m <= c.model.landing.radius_m) {
     throw ConfigError(node.file(), node.key_path("model.flow_field.join_distance_m"),
                       "must be beyond the landing gate (model.landing.radius_m)");
@@ -228,6 +254,12 @@ void apply_solver_overrides(const SolverOverrides& o, SolverConfig& s) {
   if (o.iterations) s.smc.iterations = *o.iterations;
   if (o.threads) s.smc.threads = *o.threads;
   if (o.backend) s.backend = *o.backend;
+  if (o.sequencing) {
+    if (*o.sequencing && !sequencing_possible(s.model)) {
+      throw std::invalid_argument("--sequencing on: solver profile '" + s.name + "' " + kSequencingNeeds);
+    }
+    s.sequencing.enabled = *o.sequencing;
+  }
 }
 
 } // namespace tma::config

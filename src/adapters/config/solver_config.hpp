@@ -8,6 +8,7 @@
 
 #include "config_node.hpp"
 #include "core/backend_request.hpp"
+#include "core/landing_sequence.hpp"
 #include "core/model_settings.hpp"
 #include "core/smc_settings.hpp"
 
@@ -21,6 +22,7 @@ struct SolverConfig {
   std::string cuda_disturbances = "philox";  ///< philox (the CPU's numbers) | xorwow (cuRAND, the report's)
   SmcSettings smc;
   ModelSettings model;
+  SequencingSettings sequencing;  ///< the landing sequence (core/landing_sequence.hpp)
 };
 
 /// Reads a solver profile; every key optional (defaults: SPEC), unknown keys rejected.
@@ -33,9 +35,11 @@ struct SolverOverrides {
   std::optional<std::uint64_t> seed;
   std::optional<int> particles, iterations, threads;
   std::optional<std::string> backend;  ///< auto | cpu | cuda
+  std::optional<bool> sequencing;      ///< the landing sequence on or off
 };
 
-/// `solver` with the given overrides applied.
+/// `solver` with the given overrides applied; throws std::invalid_argument when the landing
+/// sequence is asked of a profile without path stretching (it would do nothing).
 void apply_solver_overrides(const SolverOverrides& overrides, SolverConfig& solver);
 
 /// The backend a profile asks for (its backend, cuda_* keys and smc.threads), as the

@@ -41,6 +41,23 @@ tma_idl::PlanSource to_idl_source(PlanSource s) {
   return tma_idl::PLAN_HOLD;
 }
 
+tma_idl::LandingPriority to_idl_priority(SequencePriority p) {
+  switch (p) {
+    case SequencePriority::None: return tma_idl::PRIORITY_NONE;
+    case SequencePriority::LowFuel: return tma_idl::PRIORITY_LOW_FUEL;
+    case SequencePriority::Emergency: return tma_idl::PRIORITY_EMERGENCY;
+  }
+  return tma_idl::PRIORITY_NONE;
+}
+
+SequencePriority from_idl_priority(tma_idl::LandingPriority p) {
+  switch (p) {
+    case tma_idl::PRIORITY_LOW_FUEL: return SequencePriority::LowFuel;
+    case tma_idl::PRIORITY_EMERGENCY: return SequencePriority::Emergency;
+    default: return SequencePriority::None;
+  }
+}
+
 PlanSource from_idl_source(tma_idl::PlanSource s) {
   switch (s) {
     case tma_idl::PLAN_SOLVED: return PlanSource::Solved;
@@ -57,6 +74,7 @@ std::string check_bounds(const AdvisoryMessage& m) {
   check_chars(why, "callsign", m.callsign, IdlBounds::callsign_chars);
   check_chars(why, "performance_type", m.performance_type, IdlBounds::icao_type_chars);
   check_items(why, "trajectory", m.trajectory.size(), IdlBounds::trajectory_steps);
+  check_chars(why, "landing.runway", m.landing.runway, IdlBounds::runway_chars);
   return why;
 }
 
@@ -102,6 +120,12 @@ tma_idl::Advisory to_idl(const AdvisoryMessage& m) {
   a.flags().coasted(m.flags.coasted);
   a.iterations(static_cast<std::uint16_t>(std::clamp(m.iterations, 0, 65535)));
   a.performance_type(m.performance_type);
+  a.landing().number(static_cast<std::uint16_t>(std::clamp(m.landing.number, 0, 65535)));
+  a.landing().runway(m.landing.runway);
+  a.landing().threshold_time_s(m.landing.threshold_time_s);
+  a.landing().delay_s(m.landing.delay_s);
+  a.landing().wake_category(m.landing.wake_category);
+  a.landing().priority(to_idl_priority(m.landing.priority));
   return a;
 }
 
@@ -146,6 +170,12 @@ AdvisoryMessage from_idl(const tma_idl::Advisory& a) {
   m.flags.coasted = a.flags().coasted();
   m.iterations = a.iterations();
   m.performance_type = a.performance_type().to_string();
+  m.landing.number = a.landing().number();
+  m.landing.runway = a.landing().runway().to_string();
+  m.landing.threshold_time_s = a.landing().threshold_time_s();
+  m.landing.delay_s = a.landing().delay_s();
+  m.landing.wake_category = a.landing().wake_category();
+  m.landing.priority = from_idl_priority(a.landing().priority());
   return m;
 }
 

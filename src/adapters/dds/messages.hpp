@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/aircraft_state.hpp"
+#include "core/landing_sequence.hpp"
 #include "core/objective.hpp"
 
 namespace tma::dds {
@@ -23,6 +24,7 @@ struct IdlBounds {
   static constexpr std::size_t aircraft_id_chars = 11;
   static constexpr std::size_t callsign_chars = 8;
   static constexpr std::size_t icao_type_chars = 8;
+  static constexpr std::size_t runway_chars = 8;
   static constexpr std::size_t backend_chars = 16;
   static constexpr std::size_t trajectory_steps = 32;  ///< = kMaxHorizon
   static constexpr std::size_t frame_aircraft = 64;    ///< = kMaxAircraft
@@ -97,6 +99,16 @@ struct AdvisoryFlags {
 };
 
 /// The advice for one aircraft (idl/advisory.idl).
+/// An arrival's place in the landing sequence (idl/advisory.idl LandingSlot); number 0: none.
+struct LandingSlotMessage {
+  int number = 0;
+  std::string runway;
+  double threshold_time_s = 0;  ///< the source's clock
+  double delay_s = 0;
+  char wake_category = 'M';
+  SequencePriority priority = SequencePriority::None;
+};
+
 struct AdvisoryMessage {
   std::string id;
   std::string callsign;
@@ -110,6 +122,7 @@ struct AdvisoryMessage {
   AdvisoryFlags flags;
   int iterations = 0;
   std::string performance_type;
+  LandingSlotMessage landing;  ///< arrivals: the landing sequence
 };
 
 /// Samples rejected since start, per reason.
