@@ -175,5 +175,21 @@ TEST(PathStretch, StretchedFieldLinesStillEnterTheLandingCone) {
   }
 }
 
+// The landing sequence's delay (landing_sequence.hpp): an arrival on its profile beside the
+// runway gets the join point moved out just until its path is as long as the sequence asks
+// (a controller's extended downwind), and keeps the nominal one without a delay.
+TEST(PathStretch, ASequenceDelayMovesTheJoinPointOutJustFarEnough) {
+  const FlowFieldSettings f = stretching();
+  const RunwayPoint beside{6000.0f, 9000.0f};
+  const real nominal = distance_with(f, beside, 0.0f);
+  const real z = profile_height_m(profile(), nominal);
+  const real asked = nominal + 12000.0f;
+  const real e = join_extension_m(beside, kPi, z, 128.6f, profile(), f, kLimitM, asked);
+  ASSERT_GT(e, 0.0f);
+  EXPECT_GE(distance_with(f, beside, e), asked);
+  EXPECT_LT(distance_with(f, beside, e - f.stretch_step_m), asked);  // the shortest that does
+  EXPECT_EQ(join_extension_m(beside, kPi, z, 128.6f, profile(), f, kLimitM, 0.0f), 0.0f);
+}
+
 }  // namespace
 }  // namespace tma

@@ -49,6 +49,10 @@ TEST(LiveBook, FramesCarryStatesAdviceStatusAndConflicts) {
   adv.id = "A";
   adv.terms = {90, 10000, 250, 0};
   adv.flags.fallback = true;
+  adv.landing.number = 2;
+  adv.landing.runway = "27";
+  adv.landing.delay_s = 84.0;
+  adv.landing.priority = SequencePriority::LowFuel;
   for (int k = 1; k <= 6; ++k) {
     dds::PlanStepMessage p;
     p.time_s = 10 + 10.0 * k;
@@ -69,6 +73,10 @@ TEST(LiveBook, FramesCarryStatesAdviceStatusAndConflicts) {
   ASSERT_TRUE(a.advice);
   EXPECT_TRUE(a.advice->flags.fallback);
   EXPECT_EQ(a.advice->speed_kt, 250);
+  EXPECT_EQ(a.advice->landing.number, 2);  // the landing slot, for the data block
+  EXPECT_EQ(a.advice->landing.runway, "27");
+  EXPECT_EQ(a.advice->landing.delay_s, 84.0);
+  EXPECT_EQ(a.advice->landing.priority, "low_fuel");
   EXPECT_FALSE(a.dead_reckoned);  // its predicted track is the advisory's
   EXPECT_EQ(a.predicted.size(), 6u);
   EXPECT_TRUE(f.aircraft[1].dead_reckoned);  // B has no advisory

@@ -36,6 +36,11 @@ Advice advice_of(const dds::AdvisoryMessage& a) {
   v.iterations = a.iterations;
   v.costs = a.costs;
   for (const dds::PlanStepMessage& p : a.trajectory) v.plan.push_back({p.time_s, p.control, p.state});
+  v.landing.number = a.landing.number;
+  v.landing.runway = a.landing.runway;
+  v.landing.delay_s = a.landing.delay_s;
+  v.landing.wake_category = a.landing.wake_category;
+  v.landing.priority = sequence_priority_name(a.landing.priority);
   return v;
 }
 

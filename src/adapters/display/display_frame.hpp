@@ -39,6 +39,16 @@ struct AdviceFlags {
   bool coasted = false;
 };
 
+/// An arrival's place in the service's landing sequence (idl/advisory.idl LandingSlot);
+/// number 0: none.
+struct LandingAdvice {
+  int number = 0;
+  std::string runway;
+  double delay_s = 0;
+  char wake_category = 'M';
+  std::string priority;  ///< none | low_fuel | emergency
+};
+
 /// The advice for the next interval in controller terms, and the whole plan.
 struct Advice {
   std::uint32_t update = 0;      ///< the service's update that made it
@@ -52,6 +62,7 @@ struct Advice {
   int iterations = 0;
   CostBreakdown costs;
   std::vector<PlanStep> plan;
+  LandingAdvice landing;
 };
 
 struct DisplayAircraft {

@@ -65,7 +65,7 @@ nlohmann::json plan_json(const std::vector<PlanStep>& plan) {
 }
 
 nlohmann::json advice_json(const Advice& a) {
-  return {{"update", a.update},
+  nlohmann::json o = {{"update", a.update},
           {"hdg_deg", std::round(a.heading_deg)},
           {"alt_ft", std::round(a.altitude_ft)},
           {"speed_kt", std::round(a.speed_kt)},
@@ -76,6 +76,14 @@ nlohmann::json advice_json(const Advice& a) {
           {"iterations", a.iterations},
           {"costs", costs_json(a.costs)},
           {"plan", plan_json(a.plan)}};
+  if (a.landing.number > 0) {
+    o["landing"] = {{"number", a.landing.number},
+                    {"runway", a.landing.runway},
+                    {"delay_s", std::round(a.landing.delay_s)},
+                    {"wake", std::string(1, a.landing.wake_category)},
+                    {"priority", a.landing.priority}};
+  }
+  return o;
 }
 
 nlohmann::json aircraft_json(const DisplayAircraft& a) {

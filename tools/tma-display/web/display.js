@@ -149,6 +149,12 @@
       const vs = v.vs_fpm >= 0 ? `+${v.vs_fpm}` : `${v.vs_fpm}`;
       const brakes = v.plan && v.plan.length && v.plan[0].speed_brake > 0 ? " SPD BRK" : "";
       lines.push(`>H${String(v.hdg_deg).padStart(3, "0")} ${altitudeText(v.alt_ft)} ${v.speed_kt}kt ${vs}fpm${brakes}`);
+      // The landing sequence: place, runway, the delay being absorbed, wake category, priority.
+      if (v.landing) {
+        const l = v.landing;
+        const prio = l.priority === "low_fuel" ? " MINFUEL" : l.priority === "emergency" ? " EMERG" : "";
+        lines.push(`#${l.number} ${l.runway}${l.delay_s > 0 ? ` +${l.delay_s}s` : ""} ${l.wake}${prio}`);
+      }
     }
     const flags = flagList(a);
     if (flags.length) lines.push(flags.join(" "));
