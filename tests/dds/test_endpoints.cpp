@@ -16,6 +16,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 
 #include "adapters/dds/endpoints.hpp"
+#include "adapters/dds/incompatible_readers.hpp"
 #include "adapters/dds/state_conversion.hpp"
 #include "inbox.hpp"
 #include "tma_idl/aircraft_statePubSubTypes.h"
@@ -194,6 +195,38 @@ TEST(DdsEndpoints, ReaderSeesAWriterGoAway) {
     ASSERT_TRUE(alive.wait_until([](const std::vector<int>& v) { return !v.empty() && v.back() == 1; }, 5s));
   }
   EXPECT_TRUE(alive.wait_until([](const std::vector<int>& v) { return !v.empty() && v.back() == 0; }, 5s));
+}
+
+// A reader that requests a shorter Deadline than the writer offers never matches: both sides
+// say so (issue 17), the writer when polled (a source checks each step) and once per reader.
+TEST(DdsEndpoints, AWriterSeesAReaderItCannotServeAndSaysSoOnce) {
+  Domain d(domain(116));
+  Inbox<std::string> reader_side;
+  ReaderHandlers<StateMessage> h;
+  h.on_incompatible_qos = [&](std::uint32_t, const std::string& policy) { reader_side.push(policy); };
+  Writer<StateMessage> writer(d, "tma/test/strict", EndpointQos{"tma_states_writer", 1.0});
+  Reader<StateMessage> reader(d, "tma/test/strict", EndpointQos{"tma_states_reader", 0.5}, h);
+  const auto until = std::chrono::steady_clock::now() + 5s;
+  while (writer.offered_incompatible_qos().total == 0 && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(10ms);
+  }
+  const IncompatibleQos q = writer.offered_incompatible_qos();
+  EXPECT_EQ(q.total, 1u);
+  EXPECT_EQ(q.last_policy, "DEADLINE");
+  EXPECT_EQ(writer.matched_readers(), 0);
+  ASSERT_TRUE(reader_side.wait_for_count(1, 5s));
+  EXPECT_EQ(reader_side.items().front(), "DEADLINE");
+  std::uint32_t seen = 0;
+  const std::string news = incompatible_readers_news(q, seen, "states writer");
+  EXPECT_NE(news.find("states writer: a reader requests QoS this writer cannot offer (DEADLINE; 1 such reader"),
+            std::string::npos)
+      << news;
+  EXPECT_EQ(incompatible_readers_news(q, seen, "states writer"), "");  // once
+  // A compatible pair matches and reports nothing.
+  Writer<StateMessage> easy(d, "tma/test/easy", EndpointQos{"tma_states_writer", 0.5});
+  Reader<StateMessage> wants(d, "tma/test/easy", EndpointQos{"tma_states_reader", 1.0}, ReaderHandlers<StateMessage>{});
+  ASSERT_TRUE(easy.wait_for_readers(1, 5s));
+  EXPECT_EQ(easy.offered_incompatible_qos().total, 0u);
 }
 
 TEST(DdsEndpoints, ADaysTrafficDoesNotExhaustTheInstanceLimits) {

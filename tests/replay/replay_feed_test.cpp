@@ -3,6 +3,7 @@
 // disposes every flight; bad options name the option; SIGINT stops it cleanly.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <csignal>
 #include <map>
 #include <set>
@@ -124,6 +125,12 @@ TEST(ReplayFeed, AnHourOfTheSfoDayReproducesTheCleanedStates) {
                       m.callsign == x.callsign && m.icao_type == x.icao_type && m.role == x.role &&
                       m.source == dds::StateSource::Replay;
     if (!same && ++mismatched <= 5) ADD_FAILURE() << "values of " << m.id << " at " << m.time_s << " differ";
+    // An arrival's intent does not apply: NaN on the wire (docs/dds-interface.md).
+    if (m.role == Role::Arrival) {
+      EXPECT_TRUE(std::isnan(m.intent.desired_bearing_rad) && std::isnan(m.intent.target_alt_m) &&
+                  std::isnan(m.intent.target_tas_mps))
+          << m.id;
+    }
   }
   EXPECT_EQ(mismatched, 0u);
   std::set<std::string> ids;

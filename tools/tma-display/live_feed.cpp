@@ -13,6 +13,20 @@ namespace tma::display {
 
 using namespace std::chrono;
 
+namespace {
+
+/// A writer whose offered QoS cannot meet this reader's request is never heard: said once
+/// per such writer (issue 17: a mismatch is never silent).
+std::function<void(std::uint32_t, const std::string&)> incompatible_warning(const std::string& topic) {
+  return [topic](std::uint32_t total, const std::string& policy) {
+    spdlog::warn("live: a {} writer offers less QoS than the display requests ({}; {} such writers so far): it is "
+                 "not heard (docs/dds-interface.md)",
+                 topic, policy, total);
+  };
+}
+
+}  // namespace
+
 void run_live(const DisplayOptions& o, EventHub& hub, service::StopSignal& stop) {
   service::ServiceConfig cfg = service::load_service_config(o.service_file);
   if (o.domain) cfg.dds.domain = *o.domain;
@@ -36,6 +50,7 @@ void run_live(const DisplayOptions& o, EventHub& hub, service::StopSignal& stop)
   sh.on_sample = [&book](dds::StateMessage&& s) { book.on_state(std::move(s), LiveBook::Clock::now()); };
   sh.on_disposed = [&book](const std::string& id) { book.on_state_disposed(id); };
   sh.on_matched = [](int writers) { spdlog::info("live: states from {} writer(s)", writers); };
+  sh.on_incompatible_qos = incompatible_warning("states");
   dds::EndpointQos states_qos{"tma_states_reader", std::nullopt};
   states_qos.recycle_when_full = true;  // as the service: a source flooding new ids cannot fill it for good
   dds::Reader<dds::StateMessage> states(domain, cfg.dds.topics.states, states_qos, sh);
@@ -44,6 +59,7 @@ void run_live(const DisplayOptions& o, EventHub& hub, service::StopSignal& stop)
   ah.on_sample = [&book](dds::AdvisoryMessage&& a) { book.on_advisory(std::move(a)); };
   ah.on_disposed = [&book](const std::string& id) { book.on_advisory_disposed(id); };
   ah.on_matched = [](int writers) { spdlog::info("live: advisories from {} writer(s)", writers); };
+  ah.on_incompatible_qos = incompatible_warning("advisories");
   ah.on_liveliness = [](int alive) {
     if (alive == 0) spdlog::warn("the advisory service is gone (liveliness lost)");
     else spdlog::info("advisory service alive ({} writer{})", alive, alive == 1 ? "" : "s");
@@ -54,6 +70,7 @@ void run_live(const DisplayOptions& o, EventHub& hub, service::StopSignal& stop)
   dds::ReaderHandlers<dds::StatusMessage> th;
   th.on_sample = [&book](dds::StatusMessage&& s) { book.on_status(std::move(s)); };
   th.on_matched = [](int writers) { spdlog::info("live: status from {} writer(s)", writers); };
+  th.on_incompatible_qos = incompatible_warning("status");
   dds::Reader<dds::StatusMessage> status(domain, cfg.dds.topics.status, dds::EndpointQos{"tma_status_reader", std::nullopt},
                                          th);
   spdlog::info("live: domain {}, topics {}, {}, {}; interval {} s at rate {} ({:.3f} s wall)", cfg.dds.domain,

@@ -30,6 +30,11 @@ PlantLink::PlantLink(const PlantRunOptions& o, std::optional<double> wall_interv
     if (alive == 0) spdlog::warn("the advisory service is gone (liveliness lost): aircraft hold until it returns");
     else spdlog::info("advisory service alive ({} writer{})", alive, alive == 1 ? "" : "s");
   };
+  ah.on_incompatible_qos = [](std::uint32_t total, const std::string& policy) {
+    spdlog::warn("advisories reader: an advisory writer offers less QoS than this reader requests ({}; {} such "
+                 "writers so far): its advisories are not heard (docs/dds-interface.md)",
+                 policy, total);
+  };
   advisories_ = std::make_unique<dds::Reader<dds::AdvisoryMessage>>(
       *domain_, o.topics.advisories, dds::EndpointQos{"tma_advisories_reader", requested}, ah);
   dds::ReaderHandlers<dds::StatusMessage> sh;

@@ -10,6 +10,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "adapters/dds/incompatible_readers.hpp"
 #include "adapters/geodesy/local_frame.hpp"
 #include "advisory_inbox.hpp"
 #include "core/plant.hpp"
@@ -43,6 +44,7 @@ dds::StateMessage state_message(const ScenarioAircraft& a, const AircraftState& 
   m.intent.desired_bearing_rad = a.desired_bearing_rad;
   m.intent.target_alt_m = a.target_alt_m;
   m.intent.target_tas_mps = a.target_tas_mps;
+  if (a.role == Role::Arrival) m.intent = dds::no_intent();  // departure-only fields
   m.source = dds::StateSource::Simulation;
   return m;
 }
@@ -102,6 +104,7 @@ PlantRunResult run_plant(const PlantSetup& setup, const PlantRunOptions& o, serv
   const nanoseconds period = duration_cast<nanoseconds>(duration<double>(wall_interval_s));
   service::UpdateClock clock(period, steady_clock::now());
   const std::uint64_t run_id = draw_run_id();
+  std::uint32_t incompatible_seen = 0;
   int step = 0;
   for (; step < sc.max_steps; ++step) {
     if (stop.requested()) {
@@ -122,6 +125,9 @@ PlantRunResult run_plant(const PlantSetup& setup, const PlantRunOptions& o, serv
       f.ids.push_back(sc.aircraft[i].id);
     }
     link.frames().write(f);
+    const std::string news =
+        dds::incompatible_readers_news(link.states().offered_incompatible_qos(), incompatible_seen, "states writer");
+    if (!news.empty()) spdlog::warn("{}", news);
 
     if (o.lockstep) {
       // The service solves this very frame; its advisories carry the frame's number.

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <set>
 
+#include "adapters/dds/incompatible_readers.hpp"
 #include "state_message.hpp"
 
 namespace tma::tools {
@@ -27,6 +28,7 @@ replay::PublishCounts run_replay(const replay::ReplayPlan& plan, const std::vect
   std::set<std::size_t> live;  // flights with a sample written and not yet disposed
   std::set<std::size_t> started;
   std::set<std::size_t> warned;
+  std::uint32_t incompatible_seen = 0;
   auto dispose = [&](std::size_t f) {
     const dds::WriteResult w = feed.states().dispose(plan.flights[f].id);
     if (!w.ok) spdlog::warn("flight {}: not disposed: {}", plan.flights[f].id, w.error);
@@ -56,6 +58,9 @@ replay::PublishCounts run_replay(const replay::ReplayPlan& plan, const std::vect
     for (const std::size_t f : frame.gone) {
       if (live.count(f)) dispose(f);
     }
+    const std::string news =
+        dds::incompatible_readers_news(feed.states().offered_incompatible_qos(), incompatible_seen, "states writer");
+    if (!news.empty()) spdlog::warn("{}", news);
     if (c.frames++ == 0) c.first_time_s = frame.time_s;
     c.last_time_s = frame.time_s;
     progress.update(frame.time_s, live.size(), c.samples);

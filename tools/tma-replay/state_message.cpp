@@ -20,6 +20,7 @@ dds::StateMessage state_message(const replay::ReplayFlight& f, const replay::Rep
   // The recorded exit stands in for the flight plan's exit fix; targets keep the SPEC
   // defaults (FlightIntent), which a recording cannot tell.
   m.intent.desired_bearing_rad = dds::to_real(f.exit_bearing_chi_rad);
+  if (f.role == Role::Arrival) m.intent = dds::no_intent();  // departure-only fields
   m.source = dds::StateSource::Replay;
   return m;
 }

@@ -208,6 +208,16 @@ int Writer<Message>::matched_readers() const {
 }
 
 template <class Message>
+IncompatibleQos Writer<Message>::offered_incompatible_qos() const {
+  fdds::OfferedIncompatibleQosStatus s;
+  impl_->writer->get_offered_incompatible_qos_status(s);
+  IncompatibleQos q;
+  q.total = s.total_count;
+  if (q.total > 0) q.last_policy = policy_name(s.last_policy_id);
+  return q;
+}
+
+template <class Message>
 bool Writer<Message>::wait_for_readers(int count, std::chrono::milliseconds timeout) const {
   return wait_for_count([this] { return matched_readers(); }, count, timeout);
 }

@@ -41,6 +41,14 @@ struct WriteResult {
   std::string error;
 };
 
+/// Readers a writer cannot serve because they request more than it offers (so none of its
+/// samples reach them): the total since the writer was created, and the policy that failed
+/// last (e.g. "DEADLINE").
+struct IncompatibleQos {
+  std::uint32_t total = 0;
+  std::string last_policy;
+};
+
 template <class Message>
 class Writer {
  public:
@@ -60,6 +68,9 @@ class Writer {
   int matched_readers() const;
   /// Waits until at least `count` readers are matched; false on timeout.
   bool wait_for_readers(int count, std::chrono::milliseconds timeout) const;
+  /// Readers discovered whose requested QoS this writer cannot offer (polled: a source
+  /// checks it each step and says so when it grows).
+  IncompatibleQos offered_incompatible_qos() const;
   /// Waits until every matched reliable reader has acknowledged every sample written so far
   /// (a source that must not lose a sample to KEEP_LAST replacement, or that exits after its
   /// last write); false on timeout.

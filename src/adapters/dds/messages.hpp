@@ -41,6 +41,13 @@ struct FlightIntent {
   real target_tas_mps = 128.6f;
 };
 
+/// An arrival's intent: none of the departure's fields apply, so all are NaN on the wire
+/// (docs/dds-interface.md, "Units, frames and NaN").
+inline FlightIntent no_intent() {
+  const real nan = std::numeric_limits<real>::quiet_NaN();
+  return FlightIntent{nan, nan, nan};
+}
+
 /// One surveillance sample (idl/aircraft_state.idl).
 struct StateMessage {
   std::string id;
