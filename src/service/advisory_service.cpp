@@ -211,6 +211,7 @@ std::vector<ActiveAircraft> AdvisoryService::controller_input(const std::vector<
     a.desired_bearing_rad = std::isnan(t.intent.desired_bearing_rad) ? departure_runway_chi_rad_ : t.intent.desired_bearing_rad;
     if (std::isfinite(t.intent.target_alt_m)) a.target_alt_m = t.intent.target_alt_m;
     if (std::isfinite(t.intent.target_tas_mps)) a.target_tas_mps = t.intent.target_tas_mps;
+    a.emergency = t.emergency && t.role == Role::Arrival;
     in.push_back(a);
   }
   return in;

@@ -159,6 +159,7 @@ std::optional<RejectReason> TrafficPicture::offer_locked(const dds::StateMessage
   t.time_s = m.time_s;
   t.state = m.state;
   t.intent = m.intent;
+  t.emergency = m.emergency;
   t.received_at = received_at;
   return std::nullopt;
 }

@@ -73,6 +73,7 @@ struct Track {
   double time_s = 0;
   AircraftState state;
   dds::FlightIntent intent;
+  bool emergency = false;           ///< declared in the latest sample
   TypeInfo type;
   std::uint64_t order = 0;          ///< first-seen order: the controller's input order
   SteadyTime received_at;

@@ -40,6 +40,7 @@ StateMessage sample_state() {
   m.intent.target_alt_m = 9000.0f;
   m.intent.target_tas_mps = 130.0f;
   m.source = StateSource::Live;
+  m.emergency = true;
   return m;
 }
 
@@ -114,6 +115,7 @@ TEST(DdsStateConversion, RoundTripIsExact) {
   EXPECT_EQ(b.intent.target_alt_m, m.intent.target_alt_m);
   EXPECT_EQ(b.intent.target_tas_mps, m.intent.target_tas_mps);
   EXPECT_EQ(b.source, StateSource::Live);
+  EXPECT_TRUE(b.emergency);
 }
 
 TEST(DdsStateConversion, BadValuesPassThroughForThePictureToReject) {

@@ -45,6 +45,7 @@ dds::StateMessage state_message(const ScenarioAircraft& a, const AircraftState& 
   m.intent.target_alt_m = a.target_alt_m;
   m.intent.target_tas_mps = a.target_tas_mps;
   if (a.role == Role::Arrival) m.intent = dds::no_intent();  // departure-only fields
+  m.emergency = a.emergency;
   m.source = dds::StateSource::Simulation;
   return m;
 }

@@ -63,6 +63,7 @@ struct StateMessage {
   double vertical_rate_mps = 0;
   FlightIntent intent;
   StateSource source = StateSource::Simulation;
+  bool emergency = false;  ///< declared: first in the landing sequence
   /// The DDS writer the sample came from (its GUID, hex), set by the reader; not written.
   std::string writer;
 };

@@ -39,6 +39,7 @@ tma_idl::AircraftState to_idl(const StateMessage& m) {
   s.intent().exit_bearing_deg(has_bearing ? chi_to_compass_deg(m.intent.desired_bearing_rad) : kNaN);
   s.intent().target_altitude_m(m.intent.target_alt_m);
   s.intent().target_tas_mps(m.intent.target_tas_mps);
+  s.emergency(m.emergency);
   switch (m.source) {
     case StateSource::Replay: s.source(tma_idl::SOURCE_REPLAY); break;
     case StateSource::Simulation: s.source(tma_idl::SOURCE_SIMULATION); break;
@@ -73,6 +74,7 @@ StateMessage from_idl(const tma_idl::AircraftState& s) {
   m.intent.desired_bearing_rad = std::isinf(bearing_deg) ? static_cast<real>(bearing_deg) : compass_deg_to_chi(bearing_deg);
   m.intent.target_alt_m = to_real(s.intent().target_altitude_m());
   m.intent.target_tas_mps = to_real(s.intent().target_tas_mps());
+  m.emergency = s.emergency();
   switch (s.source()) {
     case tma_idl::SOURCE_REPLAY: m.source = StateSource::Replay; break;
     case tma_idl::SOURCE_LIVE: m.source = StateSource::Live; break;
