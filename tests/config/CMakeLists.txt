@@ -1,1 +1,2 @@
 tma_add_test(test_config SOURCES test_config.cpp LIBS tma_adapters_config)
+tma_add_test(test_default_file SOURCES test_default_file.cpp LIBS tma_adapters_config)

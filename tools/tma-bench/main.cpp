@@ -8,11 +8,13 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
 #include <iostream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "adapters/config/default_file.hpp"
 #include "adapters/config/scenario_config.hpp"
 #include "adapters/config/solver_config.hpp"
 #include "core/cpu_backend.hpp"
@@ -149,16 +151,20 @@ void write_json(const std::string& path, const std::string& device, const std::v
 
 int main(int argc, char** argv) {
   CLI::App app{"tma-bench: time SMC-MPC updates on the CPU and the GPU"};
-  std::string scenario = std::string(TMA_SOURCE_DIR) + "/config/scenarios/bench.yaml";
-  std::string solver = std::string(TMA_SOURCE_DIR) + "/config/solver/report.yaml";
+  // Empty: found at run time (default_file.hpp), so a copied binary (the GPU machine builds
+  // in its own tree) needs no source path baked in.
+  std::string scenario, solver;
   std::string json = "bench.json";
   std::vector<int> aircraft{1, 5, 10, 20, 40};
   std::vector<int> particles{1024, 10240, 102400};
   std::vector<int> blocks{32, 64, 128, 256, 512, 1024};
   int repeats = 3, cpu_iterations = 0, cpu_max_particles = 10240, cpu_max_aircraft = 10, cpu_threads = 0, device = 0;
   bool no_gpu = false, no_cpu = false, xorwow = false;
-  app.add_option("--scenario", scenario, "bench scenario (first N aircraft)");
-  app.add_option("--solver", solver, "solver profile (J_max, schedule, model)");
+  app.add_option("--scenario", scenario,
+                 "bench scenario (first N aircraft; default: config/scenarios/bench.yaml in the working folder or a "
+                 "folder above the executable)");
+  app.add_option("--solver", solver,
+                 "solver profile (J_max, schedule, model; default: config/solver/report.yaml, found likewise)");
   app.add_option("--aircraft", aircraft, "aircraft counts N");
   app.add_option("--particles", particles, "particle counts L");
   app.add_option("--blocks", blocks,
@@ -175,6 +181,13 @@ int main(int argc, char** argv) {
   app.add_flag("--no-cpu", no_cpu);
   app.add_flag("--xorwow", xorwow, "GPU rows draw the disturbances with cuRAND XORWOW instead of Philox");
   CLI11_PARSE(app, argc, argv);
+  try {
+    if (scenario.empty()) scenario = config::find_default_file("config/scenarios/bench.yaml", "--scenario");
+    if (solver.empty()) solver = config::find_default_file("config/solver/report.yaml", "--solver");
+  } catch (const std::runtime_error& e) {
+    std::cerr << "tma-bench: " << e.what() << "\n";
+    return 2;
+  }
 
   const config::SolverConfig sv = config::load_solver_config(solver);
   const PerformanceParams a320 = a320_performance();

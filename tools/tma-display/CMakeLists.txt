@@ -18,6 +18,5 @@ add_custom_command(
 add_executable(tma-display main.cpp display_options.cpp live_book.cpp live_feed.cpp playback_feed.cpp ${TMA_DISPLAY_ASSETS})
 target_compile_options(tma-display PRIVATE ${TMA_WARNINGS})
 target_include_directories(tma-display PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_compile_definitions(tma-display PRIVATE TMA_DEFAULT_SERVICE_FILE="${CMAKE_SOURCE_DIR}/config/service/advisord.yaml")
 target_link_libraries(tma-display PRIVATE tma_adapters_display tma_service tma_adapters_config
                       tma_adapters_performance CLI11::CLI11)

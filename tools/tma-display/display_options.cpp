@@ -3,12 +3,14 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
+#include <stdexcept>
+
+#include "adapters/config/default_file.hpp"
 
 namespace tma::display {
 
 std::optional<int> parse_display_options(int argc, char** argv, DisplayOptions& o) {
   CLI::App app{"tma-display: the controller display, a web page of the traffic, the advisories and the service's health"};
-  o.service_file = std::string(TMA_DEFAULT_SERVICE_FILE);
   std::string listen = "127.0.0.1:8090";
   app.add_option("--listen", listen, "ADDR:PORT to serve the page on (loopback unless told otherwise; port 0: any)")
       ->capture_default_str();
@@ -22,8 +24,10 @@ std::optional<int> parse_display_options(int argc, char** argv, DisplayOptions& 
   app.add_flag("--loop", o.loop, "playback: start again after the last step");
   app.add_flag("--wait-for-browser", o.wait_for_browser,
                "playback: start when the first browser connects (it sees the run from its first step)");
-  app.add_option("--service", o.service_file, "live: the service's YAML (airport, solver, DDS domain, topics, QoS)")
-      ->check(CLI::ExistingFile)->capture_default_str();
+  app.add_option("--service", o.service_file,
+                 "live: the service's YAML (airport, solver, DDS domain, topics, QoS; default: "
+                 "config/service/advisord.yaml in the working folder or a folder above the executable)")
+      ->check(CLI::ExistingFile);
   app.add_option("--domain", o.domain, "live: DDS domain id (default: the service file's)")->check(CLI::Range(0, 232));
   try {
     app.parse(argc, argv);
@@ -33,6 +37,14 @@ std::optional<int> parse_display_options(int argc, char** argv, DisplayOptions& 
   } catch (const std::invalid_argument& e) {
     std::cerr << "tma-display: " << e.what() << "\n";
     return 2;
+  }
+  if (!o.playback() && o.service_file.empty()) {
+    try {
+      o.service_file = config::find_default_file("config/service/advisord.yaml", "--service");
+    } catch (const std::runtime_error& e) {
+      std::cerr << "tma-display: " << e.what() << "\n";
+      return 2;
+    }
   }
   if (o.playback() && o.scenario.empty()) {
     const auto beside = std::filesystem::path(o.play_dir) / "scenario.yaml";  // tma-refly writes one

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "adapters/config/default_file.hpp"
 #include "adapters/output/sim_report.hpp"
 #include "core/trajectory_digest.hpp"
 #include "plant_run.hpp"
@@ -27,14 +28,16 @@ int main(int argc, char** argv) {
   CLI::App app{"tma-plant: a scenario's traffic over DDS, flown by the advisories it receives"};
   std::string scenario_path, solver_path, openap_dir, out_dir;
   plant::PlantRunOptions o;
-  o.qos_file = std::string(TMA_DEFAULT_QOS_FILE);
   std::optional<std::uint64_t> plant_seed;
   app.add_option("scenario", scenario_path, "scenario YAML (config/scenarios/*.yaml)")->required()->check(CLI::ExistingFile);
   app.add_option("--solver", solver_path, "solver profile for the model (default: the scenario's)")->check(CLI::ExistingFile);
   app.add_option("--openap", openap_dir, "OpenAP data folder for types other than the built-in A320");
   app.add_option("--plant-seed", plant_seed, "plant wind seed (overrides the scenario)");
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
-  app.add_option("--qos", o.qos_file, "QoS profile XML")->check(CLI::ExistingFile)->capture_default_str();
+  app.add_option("--qos", o.qos_file,
+                 "QoS profile XML (default: config/service/qos.xml in the working folder or a folder above the "
+                 "executable)")
+      ->check(CLI::ExistingFile);
   app.add_option("--rate", o.rate, "clock rate K (real time): K times faster than real time")
       ->check(CLI::Range(0.01, 1000.0))->capture_default_str();
   app.add_flag("--lockstep", o.lockstep, "wait for each update's advisories (reproduces tma-sim exactly)");
@@ -53,6 +56,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
+    if (o.qos_file.empty()) o.qos_file = config::find_default_file("config/service/qos.xml", "--qos");
     const plant::PlantSetup setup = plant::load_plant_setup(scenario_path, solver_path, openap_dir, plant_seed);
     const plant::PlantRunResult run = plant::run_plant(setup, o, stop, std::cout);
     if (!run.service_found) return 3;

@@ -2,11 +2,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
+#include <stdexcept>
+
+#include "adapters/config/default_file.hpp"
+
 namespace tma::tools {
 
 std::optional<ReplayOptions> parse_replay_options(int argc, char** argv, int& exit_code) {
   ReplayOptions o;
-  o.qos_file = std::string(TMA_DEFAULT_QOS_FILE);
   CLI::App app{"tma-replay: a recorded data set's flights in the TMA as live AircraftState samples over DDS, "
                "at real time or K times faster (exit 0 done, 2 bad option or data, 3 no subscriber, 4 stopped)"};
   DatasetCli data(app, o.data, 50.0);
@@ -22,7 +26,10 @@ std::optional<ReplayOptions> parse_replay_options(int argc, char** argv, int& ex
   app.add_option("--rate", o.rate, "clock rate K: K times faster than real time (the service's --rate)")
       ->check(CLI::Range(0.01, 10000.0))->capture_default_str();
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
-  app.add_option("--qos", o.qos_file, "QoS profile XML")->check(CLI::ExistingFile)->capture_default_str();
+  app.add_option("--qos", o.qos_file,
+                 "QoS profile XML (default: config/service/qos.xml in the working folder or a folder above the "
+                 "executable)")
+      ->check(CLI::ExistingFile);
   app.add_option("--states-topic", o.states_topic)->capture_default_str();
   app.add_option("--openap", o.openap_dir, "OpenAP data folder for the mass estimates of types other than the A320")
       ->check(CLI::ExistingDirectory);
@@ -31,6 +38,15 @@ std::optional<ReplayOptions> parse_replay_options(int argc, char** argv, int& ex
       ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
   app.add_flag("--quiet", o.quiet, "no progress bar (none either when stderr is not a terminal)");
   if (!data.parse(app, argc, argv, "tma-replay", exit_code)) return std::nullopt;
+  if (o.qos_file.empty()) {
+    try {
+      o.qos_file = config::find_default_file("config/service/qos.xml", "--qos");
+    } catch (const std::runtime_error& e) {
+      std::fprintf(stderr, "tma-replay: %s\n", e.what());
+      exit_code = 2;
+      return std::nullopt;
+    }
+  }
   o.replay.window = o.data.window;
   o.replay.sampling = sampling == "recorded" ? replay::ReplaySampling::Recorded : replay::ReplaySampling::Interval;
   return o;

@@ -2,6 +2,7 @@ find_package(yaml-cpp REQUIRED)
 add_library(tma_adapters_config STATIC
   airport_config.cpp
   config_node.cpp
+  default_file.cpp
   scenario_config.cpp
   solver_config.cpp
   wind_config.cpp
