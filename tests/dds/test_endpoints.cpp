@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <vector>
 #include <cmath>
 #include <string>
 #include <thread>
@@ -227,6 +228,29 @@ TEST(DdsEndpoints, AWriterSeesAReaderItCannotServeAndSaysSoOnce) {
   Reader<StateMessage> wants(d, "tma/test/easy", EndpointQos{"tma_states_reader", 1.0}, ReaderHandlers<StateMessage>{});
   ASSERT_TRUE(easy.wait_for_readers(1, 5s));
   EXPECT_EQ(easy.offered_incompatible_qos().total, 0u);
+}
+
+// Every endpoint declares XCDR1, and only XCDR1 (issue 17; endpoints.cpp says why not XCDR2),
+// on every topic, writers and readers alike, whatever its profile.
+TEST(DdsEndpoints, EveryEndpointDeclaresXcdr1Only) {
+  Domain d(domain(180));
+  const std::vector<std::string> xcdr1{"XCDR1"};
+  Writer<StateMessage> states_w(d, "tma/test/rep_states", EndpointQos{"tma_states_writer", 1.0});
+  Reader<StateMessage> states_r(d, "tma/test/rep_states", EndpointQos{"tma_states_reader", 1.5}, {});
+  Writer<AdvisoryMessage> adv_w(d, "tma/test/rep_adv", EndpointQos{"tma_advisories_writer", 1.0});
+  Reader<AdvisoryMessage> adv_r(d, "tma/test/rep_adv", EndpointQos{"tma_advisories_recorder", std::nullopt}, {});
+  Writer<StatusMessage> status_w(d, "tma/test/rep_status", EndpointQos{"tma_status_writer", std::nullopt});
+  Reader<StatusMessage> status_r(d, "tma/test/rep_status", EndpointQos{"tma_status_reader", std::nullopt}, {});
+  Writer<FrameMessage> frames_w(d, "tma/test/rep_frames", EndpointQos{"tma_frames_writer", std::nullopt});
+  Reader<FrameMessage> frames_r(d, "tma/test/rep_frames", EndpointQos{"tma_frames_reader", std::nullopt}, {});
+  EXPECT_EQ(states_w.data_representations(), xcdr1);
+  EXPECT_EQ(states_r.data_representations(), xcdr1);
+  EXPECT_EQ(adv_w.data_representations(), xcdr1);
+  EXPECT_EQ(adv_r.data_representations(), xcdr1);
+  EXPECT_EQ(status_w.data_representations(), xcdr1);
+  EXPECT_EQ(status_r.data_representations(), xcdr1);
+  EXPECT_EQ(frames_w.data_representations(), xcdr1);
+  EXPECT_EQ(frames_r.data_representations(), xcdr1);
 }
 
 TEST(DdsEndpoints, ADaysTrafficDoesNotExhaustTheInstanceLimits) {

@@ -94,8 +94,23 @@ template <> struct Traits<StatusMessage> {
 
 eprosima::fastrtps::Duration_t seconds(double s) { return eprosima::fastrtps::Duration_t(static_cast<long double>(s)); }
 
+/// The data representation every endpoint declares: XCDR1 only (issue 17). Fast DDS 2.9
+/// leaves the list empty by default and then sends no DATA_REPRESENTATION in discovery; its
+/// matching takes an empty writer list as compatible with a reader that asks for XCDR2 only,
+/// which would then be matched yet mute. XCDR2 is not accepted either: Fast CDR 1.0.26 (what
+/// fastddsgen 2.3's types serialize with) has only CORBA and DDS CDR, no XCDR2 encoding, so
+/// an XCDR2 payload would throw in deserialize (dropped by DecodeOrDrop): refused at matching
+/// instead, where both sides report it as an incompatible DATA_REPRESENTATION.
+void declare_representation(fdds::DataWriterQos& qos) {
+  qos.representation().m_value = {fdds::XCDR_DATA_REPRESENTATION};
+}
+void declare_representation(fdds::DataReaderQos& qos) {
+  qos.type_consistency().representation.m_value = {fdds::XCDR_DATA_REPRESENTATION};
+}
+
 template <class Qos>
 void apply(const EndpointQos& q, Qos& qos) {
+  declare_representation(qos);
   // Data sharing off on every endpoint (Fast DDS turns it on by itself between processes of
   // one host for types of bounded size): its segments are guarded by interprocess mutexes,
   // and a peer killed while it held one made the service's reader throw "Interprocess mutex
@@ -123,6 +138,16 @@ const char* policy_name(fdds::QosPolicyId_t id) {
     case fdds::DATAREPRESENTATION_QOS_POLICY_ID: return "DATA_REPRESENTATION";
     default: return "another policy";
   }
+}
+
+std::vector<std::string> representation_names(const std::vector<fdds::DataRepresentationId_t>& ids) {
+  std::vector<std::string> names;
+  for (const fdds::DataRepresentationId_t id : ids) {
+    names.push_back(id == fdds::XCDR_DATA_REPRESENTATION    ? "XCDR1"
+                    : id == fdds::XCDR2_DATA_REPRESENTATION ? "XCDR2"
+                                                            : "XML");
+  }
+  return names;
 }
 
 /// Polls a matched count until it reaches `count` (discovery takes 10-20 ms on loopback).
@@ -220,6 +245,11 @@ IncompatibleQos Writer<Message>::offered_incompatible_qos() const {
 template <class Message>
 bool Writer<Message>::wait_for_readers(int count, std::chrono::milliseconds timeout) const {
   return wait_for_count([this] { return matched_readers(); }, count, timeout);
+}
+
+template <class Message>
+std::vector<std::string> Writer<Message>::data_representations() const {
+  return representation_names(impl_->writer->get_qos().representation().m_value);
 }
 
 template <class Message>
@@ -479,6 +509,11 @@ Reader<Message>::~Reader() {
 template <class Message>
 int Reader<Message>::matched_writers() const {
   return impl_->matched.load();
+}
+
+template <class Message>
+std::vector<std::string> Reader<Message>::data_representations() const {
+  return representation_names(impl_->qos.type_consistency().representation.m_value);
 }
 
 template <class Message>

@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "domain.hpp"
 #include "messages.hpp"
@@ -82,6 +83,9 @@ class Writer {
   /// deleted with samples unacknowledged drops them): wait_for_acknowledgments for at most
   /// kLastSamplesWait; false on timeout.
   bool flush_last_samples() const { return wait_for_acknowledgments(kLastSamplesWait); }
+  /// The data representations this writer's QoS declares ("XCDR1", "XCDR2", "XML"), as
+  /// Fast DDS holds them.
+  std::vector<std::string> data_representations() const;
 
  private:
   struct Impl;
@@ -120,6 +124,8 @@ class Reader {
   int matched_writers() const;
   /// Waits until at least `count` writers are matched; false on timeout.
   bool wait_for_writers(int count, std::chrono::milliseconds timeout) const;
+  /// The data representations this reader's QoS accepts, as Writer::data_representations.
+  std::vector<std::string> data_representations() const;
 
  private:
   struct Impl;
