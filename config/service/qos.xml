@@ -23,7 +23,10 @@
   and VOLATILE, when the service has taken samples of half that many (the rest is headroom
   for samples not yet taken: a burst of 10,000 ids fits) or Fast DDS refused one
   (src/adapters/dds/endpoints.hpp, recycle_when_full), so it is never full for long; per-source limits on ids are the
-  service's (picture.sources in its config).
+  service's (picture.sources in its config). Beside it the service creates, from the same
+  profile, a lenient states reader (VOLATILE, infinite liveliness lease, no Deadline; set in
+  code, EndpointQos::lenient) that hears the writers this profile cannot match, such as a
+  vendor's default (docs/dds-interface.md).
 
   Transport: UDPv4 only (Fast DDS's default UDP transport and default discovery, which work on
   loopback and with any display that keeps the defaults). Shared memory is left out on

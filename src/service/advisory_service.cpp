@@ -91,17 +91,31 @@ AdvisoryService::AdvisoryService(ServiceConfig config, ServiceOptions options, S
     }
   };
   // A source whose QoS cannot match is otherwise silent on both sides: logged once per such
-  // writer, with what this reader requests, and counted in the status.
+  // writer, with what this reader requests, and counted in the status. One that offers
+  // RELIABLE and XCDR1 is heard all the same by the lenient reader (logged below).
   sh.on_incompatible_qos = [this, requested](std::uint32_t total, const std::string& policy) {
     incompatible_writers_ = total;
-    spdlog::warn("states reader: a state writer's QoS is incompatible ({}; {} such writers so far): its samples are "
-                 "not heard. A source must offer RELIABLE, TRANSIENT_LOCAL, liveliness AUTOMATIC with a lease of at "
+    spdlog::warn("states reader: a state writer's QoS is incompatible ({}; {} such writers so far): it is heard only "
+                 "through the lenient reader (logged 'heard with lenient QoS') if it offers RELIABLE and XCDR1, else "
+                 "not at all. A source should offer RELIABLE, TRANSIENT_LOCAL, liveliness AUTOMATIC with a lease of at "
                  "most 1 s and {} (profile tma_states_writer, docs/dds-interface.md)",
                  policy, total,
                  requested ? fmt::format("a Deadline of at most {:.3f} s", *requested) : std::string("any Deadline"));
   };
+  // Heard with a warning rather than ignored (issue 17): strictness buys a source late-joiner
+  // state and quick loss detection, but a vendor-default writer (VOLATILE, no lease, no
+  // Deadline) still carries good states. Its samples go through the same picture, limits
+  // and checks as any other source's; only the strict reader's guarantees are missing.
+  sh.on_lenient_writer = [this](const std::string& writer, std::uint32_t total, const std::string& mismatch) {
+    lenient_writers_ = total;
+    spdlog::warn("states reader: writer {} heard with lenient QoS: {} ({} such writers so far). Its states are "
+                 "checked and advised as any source's, but a restarted service waits for its next sample and a dead "
+                 "writer or a late sample is noticed only by staleness (docs/dds-interface.md) [logged once per writer]",
+                 writer, mismatch, total);
+  };
   dds::EndpointQos states_qos{"tma_states_reader", requested};
   states_qos.recycle_when_full = true;
+  states_qos.lenient = true;
   states_ = std::make_unique<dds::Reader<dds::StateMessage>>(*domain_, config_.dds.topics.states, states_qos, sh);
   if (!realtime) {
     dds::ReaderHandlers<dds::FrameMessage> fh;
@@ -358,6 +372,7 @@ void AdvisoryService::update(std::uint32_t k, const std::vector<Track>& heard, s
   status.dds_rejected_samples = dds_refused_.load();
   status.dds_lost_samples = dds_lost_.load();
   status.incompatible_state_writers = incompatible_writers_.load();
+  status.lenient_state_writers = lenient_writers_.load();
   status.update_interval_s = config_.clock.mode == ClockMode::Realtime ? config_.interval_s() : 0.0;
   status.clock_rate = config_.clock.rate;
   fill_sources(status);

@@ -78,7 +78,8 @@ class AdvisoryService {
   // Written by the states reader's thread (on_refused), read by the update loop.
   std::atomic<std::uint32_t> dds_refused_{0};
   std::atomic<std::uint32_t> dds_lost_{0};
-  std::atomic<std::uint32_t> incompatible_writers_{0};  ///< state writers the reader could not match
+  std::atomic<std::uint32_t> incompatible_writers_{0};  ///< state writers the strict reader could not match
+  std::atomic<std::uint32_t> lenient_writers_{0};       ///< of them, those heard through the lenient reader
   std::atomic<bool> warned_refused_{false};
 
   // Fed by the DDS readers; declared before them so that they outlive the readers.

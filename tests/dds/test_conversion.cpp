@@ -273,6 +273,10 @@ TEST(DdsStatusConversion, RoundTrip) {
   m.coasting_aircraft = 3;
   m.dds_rejected_samples = 11;
   m.dds_lost_samples = 12;
+  m.incompatible_state_writers = 13;
+  m.lenient_state_writers = 14;
+  m.update_interval_s = 10.0;
+  m.clock_rate = 20.0;
   m.sources = 2;
   m.sources_over_limit = 1;
   m.source_status.push_back(SourceStatusMessage{std::string(32, 'a'), 200, 300, 10000, 9800, 0, true, false});
@@ -300,6 +304,10 @@ TEST(DdsStatusConversion, RoundTrip) {
   EXPECT_EQ(b.coasting_aircraft, 3);
   EXPECT_EQ(b.dds_rejected_samples, 11u);
   EXPECT_EQ(b.dds_lost_samples, 12u);
+  EXPECT_EQ(b.incompatible_state_writers, 13u);
+  EXPECT_EQ(b.lenient_state_writers, 14u);
+  EXPECT_EQ(b.update_interval_s, 10.0);
+  EXPECT_EQ(b.clock_rate, 20.0);
   EXPECT_EQ(b.sources, 2);
   EXPECT_EQ(b.sources_over_limit, 1);
   ASSERT_EQ(b.source_status.size(), 2u);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <vector>
 #include <cmath>
 #include <string>
@@ -251,6 +252,106 @@ TEST(DdsEndpoints, EveryEndpointDeclaresXcdr1Only) {
   EXPECT_EQ(status_r.data_representations(), xcdr1);
   EXPECT_EQ(frames_w.data_representations(), xcdr1);
   EXPECT_EQ(frames_r.data_representations(), xcdr1);
+}
+
+// A lenient states reader (issue 17) hears a writer with a vendor's default QoS (VOLATILE,
+// infinite lease, no Deadline), which its strict profile cannot match, says so once for that
+// writer with what it offers against what is asked, and delivers each of its samples and its
+// disposal exactly once; a strict writer's samples, which both readers get, are delivered
+// once too (never twice, never counted as lenient).
+TEST(DdsEndpoints, ALenientReaderHearsADefaultQosWriterOnceAndAStrictOneOnlyOnce) {
+  namespace fdds = eprosima::fastdds::dds;
+  const int id = 181;
+  const std::string topic = "tma/test/lenient";
+  Domain d(domain(id));
+  Inbox<StateMessage> got;
+  Inbox<std::string> gone;
+  Inbox<std::string> lenient_news;
+  std::atomic<std::uint32_t> incompatible{0};
+  ReaderHandlers<StateMessage> h;
+  h.on_sample = [&](StateMessage&& m) { got.push(std::move(m)); };
+  h.on_disposed = [&](const std::string& i) { gone.push(i); };
+  h.on_incompatible_qos = [&](std::uint32_t total, const std::string&) { incompatible = total; };
+  h.on_lenient_writer = [&](const std::string& writer, std::uint32_t total, const std::string& why) {
+    lenient_news.push(writer + "|" + std::to_string(total) + "|" + why);
+  };
+  EndpointQos rq{"tma_states_reader", 0.75};
+  rq.recycle_when_full = true;
+  rq.lenient = true;
+  Reader<StateMessage> reader(d, topic, rq, h);
+  Writer<StateMessage> strict(d, topic, EndpointQos{"tma_states_writer", 0.5});
+
+  // Another participant's writer at Fast DDS's defaults made VOLATILE (a vendor's default:
+  // RELIABLE, VOLATILE, AUTOMATIC with an infinite lease, no Deadline).
+  fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
+  ASSERT_EQ(factory->load_XML_profiles_file(qos_file()), ReturnCode_t::RETCODE_OK);
+  fdds::DomainParticipant* other = factory->create_participant_with_profile(id, "tma_participant");
+  ASSERT_NE(other, nullptr);
+  fdds::TypeSupport type(new tma_idl::AircraftStatePubSubType());
+  ASSERT_EQ(type.register_type(other), ReturnCode_t::RETCODE_OK);
+  fdds::Topic* t = other->create_topic(topic, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  fdds::Publisher* publisher = other->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  ASSERT_NE(t, nullptr);
+  ASSERT_NE(publisher, nullptr);
+  fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
+  q.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  q.data_sharing().off();
+  fdds::DataWriter* loose = publisher->create_datawriter(t, q);
+  ASSERT_NE(loose, nullptr);
+
+  // The strict writer matches both readers; the loose one the lenient reader only.
+  ASSERT_TRUE(strict.wait_for_readers(2, 5s));
+  fdds::PublicationMatchedStatus matched;
+  for (int i = 0; i < 500 && (loose->get_publication_matched_status(matched), matched.current_count < 1); ++i) {
+    std::this_thread::sleep_for(10ms);
+  }
+  ASSERT_EQ(matched.current_count, 1) << "the lenient reader never matched the default-QoS writer";
+  EXPECT_EQ(reader.matched_writers(), 1);  // the strict reader: the strict writer only
+
+  // One aircraft each per sample: both writers keep the last sample per aircraft only, so a
+  // quick second sample of one aircraft may replace the first before it is sent.
+  constexpr int kSamples = 5;
+  for (int k = 0; k < kSamples; ++k) {
+    ASSERT_TRUE(strict.write(state("STRICT" + std::to_string(k), 10.0)).ok);
+    tma_idl::AircraftState s = to_idl(state("LOOSE" + std::to_string(k), 10.0));
+    ASSERT_TRUE(loose->write(&s));
+  }
+  ASSERT_TRUE(got.wait_for_count(2 * kSamples, 5s));
+  std::this_thread::sleep_for(300ms);  // any duplicate would have come by now
+  int strict_n = 0, loose_n = 0;
+  std::string strict_writer, loose_writer;
+  for (const StateMessage& m : got.items()) {
+    if (m.id.rfind("STRICT", 0) == 0) { ++strict_n; strict_writer = m.writer; }
+    if (m.id.rfind("LOOSE", 0) == 0) { ++loose_n; loose_writer = m.writer; }
+  }
+  EXPECT_EQ(strict_n, kSamples);
+  EXPECT_EQ(loose_n, kSamples);
+  EXPECT_EQ(got.items().size(), static_cast<std::size_t>(2 * kSamples));
+  EXPECT_NE(strict_writer, loose_writer);  // two sources for the picture
+
+  ASSERT_EQ(lenient_news.items().size(), 1u) << "one lenient writer, told once";
+  const std::string news = lenient_news.items().front();
+  EXPECT_EQ(news.rfind(loose_writer + "|1|", 0), 0u) << news;
+  EXPECT_NE(news.find("offered VOLATILE, asks TRANSIENT_LOCAL for late-joiner state"), std::string::npos) << news;
+  EXPECT_NE(news.find("lease of infinite, asks AUTOMATIC with at most 1.000 s for liveliness"), std::string::npos) << news;
+  EXPECT_NE(news.find("offered a Deadline of infinite, asks at most 0.750 s for deadline"), std::string::npos) << news;
+  EXPECT_EQ(incompatible.load(), 1u);  // the strict reader still reports it
+
+  // Disposals: each heard once.
+  tma_idl::AircraftState key = to_idl(state("LOOSE1", 10.0));
+  ASSERT_EQ(loose->dispose(&key, fdds::HANDLE_NIL), ReturnCode_t::RETCODE_OK);
+  ASSERT_TRUE(strict.dispose("STRICT1").ok);
+  ASSERT_TRUE(gone.wait_for_count(2, 5s));
+  std::this_thread::sleep_for(300ms);
+  const std::vector<std::string> gone_ids = gone.items();
+  EXPECT_EQ(gone_ids.size(), 2u);
+  EXPECT_EQ(std::count(gone_ids.begin(), gone_ids.end(), "LOOSE1"), 1);
+  EXPECT_EQ(std::count(gone_ids.begin(), gone_ids.end(), "STRICT1"), 1);
+
+  publisher->delete_datawriter(loose);
+  other->delete_publisher(publisher);
+  other->delete_topic(t);
+  factory->delete_participant(other);
 }
 
 TEST(DdsEndpoints, ADaysTrafficDoesNotExhaustTheInstanceLimits) {

@@ -2,8 +2,8 @@
 // on idl/*.idl) against tma-advisord and tma-plant (Fast DDS) on loopback, own domain 170:
 // it hears the service's advisories, states and status, its own aircraft are advised, every
 // aircraft that lands or leaves is disposed on its side within one update interval, and a
-// writer left at Cyclone's default QoS is reported by the service (log and status) instead
-// of being silently ignored.
+// writer left at Cyclone's default QoS is heard through the service's lenient states reader
+// and reported (log and status) instead of being silently ignored.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -92,7 +92,7 @@ double seconds_between(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
 }
 
-TEST(InteropCyclone, CycloneClientIsAdvisedSeesEveryDisposalAndADefaultQosWriterIsReported) {
+TEST(InteropCyclone, CycloneClientIsAdvisedSeesEveryDisposalAndADefaultQosWriterIsHeard) {
   CycloneClient client(kDomain, kWallInterval_s);
   ChildProcess advisord({TMA_ADVISORD_EXE, source_path("config/service/test/advisord.yaml"), "--domain",
                          std::to_string(kDomain), "--threads", "2"},
@@ -200,19 +200,25 @@ TEST(InteropCyclone, CycloneClientIsAdvisedSeesEveryDisposalAndADefaultQosWriter
   std::printf("slowest disposal %.3f s (one interval %.3f s); %zu advisories\n", slowest_s, kWallInterval_s,
               client.advisories.size());
 
-  // The default-QoS writer (VOLATILE, no lease, no Deadline) is either heard or reported.
+  // The default-QoS writer (VOLATILE, no lease, no Deadline) is heard through the service's
+  // lenient states reader, with a warning in its log, and counted in the status: its
+  // aircraft is advised like the others.
   ASSERT_FALSE(client.statuses.empty());
-  std::uint32_t incompatible = 0;
+  std::uint32_t incompatible = 0, lenient = 0;
   for (const tma_idl_ServiceStatus& s : client.statuses) {
     incompatible = std::max(incompatible, s.incompatible_state_writers);
+    lenient = std::max(lenient, s.lenient_state_writers);
     // What a client needs to set its own Deadline (interval / K) is published.
     EXPECT_DOUBLE_EQ(s.update_interval_s, kInterval_s);
     EXPECT_DOUBLE_EQ(s.clock_rate, kRate);
   }
-  if (advisories_for(client, kDefaultQos.id) == 0) {
-    EXPECT_GE(incompatible, 1u) << "a default-QoS writer was neither heard nor counted";
-    EXPECT_NE(service_log.find("QoS is incompatible"), std::string::npos) << service_log;
-  }
+  EXPECT_GE(advisories_for(client, kDefaultQos.id), 3u) << "the default-QoS writer's aircraft was not advised\n"
+                                                        << service_log;
+  EXPECT_EQ(lenient, 1u) << "one default-QoS writer; the client's strict writer is not lenient";
+  EXPECT_EQ(incompatible, 1u);
+  EXPECT_NE(service_log.find("heard with lenient QoS: offered VOLATILE, asks TRANSIENT_LOCAL for late-joiner state"),
+            std::string::npos)
+      << service_log;
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/log/Log.hpp>
+#include <fastdds/rtps/builtin/data/WriterProxyData.h>
+#include <fastdds/rtps/writer/WriterDiscoveryInfo.h>
 
 #include "domain_impl.hpp"
 
@@ -44,7 +46,10 @@ Domain::Domain(const DomainSettings& settings) : settings_(settings), impl_(std:
   }
   if (!settings.participant_name.empty()) qos.name(settings.participant_name);
   impl_->qos_file = settings.qos_file;
-  impl_->participant = factory->create_participant(static_cast<fdds::DomainId_t>(settings.domain_id), qos);
+  // The listener takes discovery's callbacks only (no status: StatusMask::none(), so every
+  // endpoint's statuses stay with its own WaitSet).
+  impl_->participant = factory->create_participant(static_cast<fdds::DomainId_t>(settings.domain_id), qos,
+                                                   impl_->writers.get(), fdds::StatusMask::none());
   if (impl_->participant == nullptr) {
     throw std::runtime_error("dds: cannot create a participant on domain " + std::to_string(settings.domain_id) +
                              " with profile '" + settings.participant_profile + "'");
@@ -55,6 +60,32 @@ Domain::~Domain() {
   if (impl_->participant == nullptr) return;
   impl_->participant->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(impl_->participant);
+}
+
+void WriterRegistry::on_publisher_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) {
+  using Info = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
+  const eprosima::fastrtps::rtps::InstanceHandle_t handle(info.info.guid());
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (info.status == Info::REMOVED_WRITER) {
+    writers_.erase(handle);
+    return;
+  }
+  const auto& q = info.info.m_qos;
+  OfferedQos o;
+  o.topic = info.info.topicName().to_string();
+  o.reliability = q.m_reliability.kind;
+  o.durability = q.m_durability.kind;
+  o.liveliness = q.m_liveliness.kind;
+  o.lease = q.m_liveliness.lease_duration;
+  o.deadline = q.m_deadline.period;
+  writers_[handle] = o;
+}
+
+std::optional<OfferedQos> WriterRegistry::find(const eprosima::fastrtps::rtps::InstanceHandle_t& writer) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = writers_.find(writer);
+  if (it == writers_.end()) return std::nullopt;
+  return it->second;
 }
 
 fdds::Topic* Domain::Impl::topic(const std::string& name, fdds::TypeSupport type) {

@@ -33,6 +33,16 @@ struct EndpointQos {
   /// old reader is still taken from until the new one has matched its writers (discovery
   /// took over a second under a flood), so no source falls silent meanwhile.
   bool recycle_when_full = false;
+  /// Also hear writers whose QoS this reader's profile cannot match (issue 17: a source with
+  /// a vendor's default QoS is heard, with a warning, rather than ignored): a second reader,
+  /// created when the first such writer is reported, asks for VOLATILE, an AUTOMATIC
+  /// liveliness of infinite lease and no Deadline, and is otherwise the same (RELIABLE,
+  /// XCDR1, its limits, recycle_when_full).
+  /// It matches every writer the strict reader does too, so a sample taken from it is
+  /// delivered only when its writer is one the strict reader cannot match (by what discovery
+  /// said the writer offers), through the same on_sample/on_disposed; on_lenient_writer says
+  /// so once per such writer.
+  bool lenient = false;
 };
 
 /// Result of a write: false with the reason when the message exceeds the IDL bounds or
@@ -108,6 +118,12 @@ struct ReaderHandlers {
   /// it never matches and none of its samples arrive): the total since the reader was
   /// created, one per such writer, and the policy that failed last (e.g. "DURABILITY").
   std::function<void(std::uint32_t incompatible_total, const std::string& policy)> on_incompatible_qos;
+  /// EndpointQos::lenient: the first sample of a writer that only the lenient reader hears:
+  /// its GUID in hex (as StateMessage::writer), how many such writers there have been, and
+  /// what it offers against what the profile asks, one clause per policy ("offered VOLATILE,
+  /// asks TRANSIENT_LOCAL for late-joiner state; ...").
+  std::function<void(const std::string& writer, std::uint32_t lenient_total, const std::string& mismatch)>
+      on_lenient_writer;
 };
 
 template <class Message>

@@ -184,13 +184,15 @@ struct StatusMessage {
   RejectionCounts rejected;
   std::uint32_t dds_rejected_samples = 0;
   std::uint32_t dds_lost_samples = 0;
-  /// State writers whose offered QoS the states reader could not match (never heard).
+  /// State writers whose offered QoS the strict states reader could not match.
   std::uint32_t incompatible_state_writers = 0;
   double update_interval_s = 0;  ///< source seconds; 0 in lockstep
   double clock_rate = 1;         ///< K: a writer's Deadline must be at most 1.5 interval / K wall seconds
   int sources = 0;
   int sources_over_limit = 0;
   std::vector<SourceStatusMessage> source_status;  ///< at most IdlBounds::status_sources
+  /// Of incompatible_state_writers: those heard all the same, through the lenient reader.
+  std::uint32_t lenient_state_writers = 0;
 };
 
 } // namespace tma::dds

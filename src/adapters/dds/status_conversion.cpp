@@ -57,6 +57,7 @@ tma_idl::ServiceStatus to_idl(const StatusMessage& m) {
   s.dds_rejected_samples(m.dds_rejected_samples);
   s.dds_lost_samples(m.dds_lost_samples);
   s.incompatible_state_writers(m.incompatible_state_writers);
+  s.lenient_state_writers(m.lenient_state_writers);
   s.update_interval_s(m.update_interval_s);
   s.clock_rate(m.clock_rate);
   s.sources(to_u16(m.sources));
@@ -111,6 +112,7 @@ StatusMessage from_idl(const tma_idl::ServiceStatus& s) {
   m.dds_rejected_samples = s.dds_rejected_samples();
   m.dds_lost_samples = s.dds_lost_samples();
   m.incompatible_state_writers = s.incompatible_state_writers();
+  m.lenient_state_writers = s.lenient_state_writers();
   m.update_interval_s = s.update_interval_s();
   m.clock_rate = s.clock_rate();
   m.sources = s.sources();
