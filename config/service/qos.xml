@@ -45,8 +45,38 @@
         <transport_id>tma_udp</transport_id>
         <type>UDPv4</type>
       </transport_descriptor>
+      <!-- Loopback only: without the white list Fast DDS 2.9 advertises only the host's
+           non-loopback addresses, and a client restricted to 127.0.0.1 discovered nothing. -->
+      <transport_descriptor>
+        <transport_id>tma_udp_loopback</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+      </transport_descriptor>
     </transport_descriptors>
 
+    <!-- dds.network: loopback (the Quick start's; the tools' network option: loopback). Discovery and
+         data on 127.0.0.1 only, with 127.0.0.1 as initial peer so that discovery does not
+         depend on multicast on the loopback interface. -->
+    <participant profile_name="tma_participant_loopback">
+      <rtps>
+        <name>tma</name>
+        <userTransports><transport_id>tma_udp_loopback</transport_id></userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+          <initialPeersList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- dds.network: host (the default; the tools' network option: host): the host's interfaces, unicast
+         data and SPDP multicast discovery (Fast DDS's defaults), for sources and displays on
+         other machines of the LAN. -->
     <participant profile_name="tma_participant">
       <rtps>
         <name>tma</name>

@@ -68,6 +68,7 @@ AdvisoryService::AdvisoryService(ServiceConfig config, ServiceOptions options, S
   dds::DomainSettings ds;
   ds.domain_id = config_.dds.domain;
   ds.qos_file = config_.dds.qos_file;
+  ds.participant_profile = dds::participant_profile_for_network(config_.dds.network);
   ds.participant_name = config_.name;
   domain_ = std::make_unique<dds::Domain>(ds);
   // Deadlines follow the (scaled) update interval in real time; a lockstep run is paced by

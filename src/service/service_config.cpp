@@ -63,6 +63,7 @@ DdsSettings read_dds(config::ConfigNode n, const std::string& file) {
   DdsSettings d;
   d.domain = static_cast<int>(n.integer("domain", 0, 0, 232));
   d.qos_file = relative_to(file, n.required_text("qos_file"));
+  d.network = n.text("network", d.network, {"loopback", "host"});
   config::ConfigNode t = n.child("topics");
   d.topics.states = t.text("states", d.topics.states);
   d.topics.frames = t.text("frames", d.topics.frames);

@@ -50,6 +50,7 @@ struct TopicNames {
 struct DdsSettings {
   int domain = 0;
   std::string qos_file;  ///< resolved relative to the config file
+  std::string network = "host";  ///< loopback | host: the participant profile (dds::kNetworks)
   TopicNames topics;
 };
 

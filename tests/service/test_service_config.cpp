@@ -8,6 +8,7 @@
 #include <string>
 
 #include "adapters/config/config_error.hpp"
+#include "adapters/dds/domain.hpp"
 #include "service/service_config.hpp"
 
 namespace tma::service {
@@ -53,6 +54,21 @@ void expect_config_error(const std::string& path, std::initializer_list<std::str
     const std::string what = e.what();
     for (const std::string& p : parts) EXPECT_NE(what.find(p), std::string::npos) << "no '" << p << "' in: " << what;
   }
+}
+
+// dds.network picks the participant profile of the two deployments (issue 17); a value
+// outside them names the file, the key and the allowed values.
+TEST(ServiceConfig, DdsNetworkChoosesTheParticipantProfileAndABadOneIsNamed) {
+  const std::string airport = "airport: " + source("config/airports/report_tma.yaml") + "\nsolver: " +
+                              source("config/service/test/solver.yaml") + "\n";
+  const std::string qos = "qos_file: " + source("config/service/qos.xml");
+  EXPECT_EQ(load_service_config(write_temp("svc_net_default.yaml", base())).dds.network, "host");
+  const ServiceConfig lo = load_service_config(write_temp("svc_net_lo.yaml", airport + "dds: {" + qos + ", network: loopback}\n"));
+  EXPECT_EQ(lo.dds.network, "loopback");
+  EXPECT_EQ(dds::participant_profile_for_network(lo.dds.network), "tma_participant_loopback");
+  EXPECT_EQ(dds::participant_profile_for_network("host"), "tma_participant");
+  const std::string bad = write_temp("svc_net_bad.yaml", airport + "dds: {" + qos + ", network: lan}\n");
+  expect_config_error(bad, {bad, "dds.network", "loopback", "host"});
 }
 
 TEST(ServiceConfig, AMisspeltKeyNamesFileAndKey) {

@@ -43,6 +43,7 @@ void run_live(const DisplayOptions& o, EventHub& hub, service::StopSignal& stop)
   dds::DomainSettings ds;
   ds.domain_id = cfg.dds.domain;
   ds.qos_file = cfg.dds.qos_file;
+  ds.participant_profile = dds::participant_profile_for_network(cfg.dds.network);
   ds.participant_name = "tma-display";
   dds::Domain domain(ds);
 

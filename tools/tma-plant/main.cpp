@@ -38,6 +38,11 @@ int main(int argc, char** argv) {
                  "QoS profile XML (default: config/service/qos.xml in the working folder or a folder above the "
                  "executable)")
       ->check(CLI::ExistingFile);
+  app.add_option("--network", o.network,
+                 "loopback: DDS on 127.0.0.1 only (the Quick start's); host: the host's interfaces, unicast and "
+                 "multicast discovery (match the service's dds.network)")
+      ->check(CLI::IsMember({"loopback", "host"}))
+      ->capture_default_str();
   app.add_option("--rate", o.rate, "clock rate K (real time): K times faster than real time")
       ->check(CLI::Range(0.01, 1000.0))->capture_default_str();
   app.add_flag("--lockstep", o.lockstep, "wait for each update's advisories (reproduces tma-sim exactly)");

@@ -10,6 +10,7 @@ PlantLink::PlantLink(const PlantRunOptions& o, std::optional<double> wall_interv
   dds::DomainSettings ds;
   ds.domain_id = o.domain;
   ds.qos_file = o.qos_file;
+  ds.participant_profile = dds::participant_profile_for_network(o.network);
   ds.participant_name = "tma-plant";
   domain_ = std::make_unique<dds::Domain>(ds);
   // States every interval; advisories expected as often, with 1.5 intervals allowed.

@@ -25,6 +25,7 @@ namespace tma::plant {
 struct PlantRunOptions {
   int domain = 0;
   std::string qos_file;
+  std::string network = "host";  ///< loopback | host (dds::participant_profile_for_network)
   service::TopicNames topics;
   bool lockstep = false;
   double rate = 1.0;                ///< real time: K times faster than real time

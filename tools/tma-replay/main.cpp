@@ -59,6 +59,7 @@ int run(tools::ReplayOptions& o, service::StopSignal& stop) {
   tools::FeedSettings fs;
   fs.domain = o.domain;
   fs.qos_file = o.qos_file;
+  fs.network = o.network;
   fs.states_topic = o.states_topic;
   fs.deadline_s = o.replay.interval_s / o.rate;
   tools::ReplayFeed feed(fs);

@@ -6,6 +6,7 @@ ReplayFeed::ReplayFeed(const FeedSettings& s) {
   dds::DomainSettings ds;
   ds.domain_id = s.domain;
   ds.qos_file = s.qos_file;
+  ds.participant_profile = dds::participant_profile_for_network(s.network);
   ds.participant_name = "tma-replay";
   domain_ = std::make_unique<dds::Domain>(ds);
   states_ = std::make_unique<dds::Writer<dds::StateMessage>>(*domain_, s.states_topic,

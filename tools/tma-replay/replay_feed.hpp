@@ -14,6 +14,7 @@ namespace tma::tools {
 struct FeedSettings {
   int domain = 0;
   std::string qos_file;
+  std::string network = "host";  ///< loopback | host (dds::participant_profile_for_network)
   std::string states_topic;
   /// Offered per-aircraft Deadline: the interval in wall time (interval / K). The service's
   /// reader asks for 1.5 of its own wall interval, so with the same interval and rate the two

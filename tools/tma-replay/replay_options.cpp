@@ -30,6 +30,11 @@ std::optional<ReplayOptions> parse_replay_options(int argc, char** argv, int& ex
                  "QoS profile XML (default: config/service/qos.xml in the working folder or a folder above the "
                  "executable)")
       ->check(CLI::ExistingFile);
+  app.add_option("--network", o.network,
+                 "loopback: DDS on 127.0.0.1 only (the Quick start's); host: the host's interfaces, unicast and "
+                 "multicast discovery (match the service's dds.network)")
+      ->check(CLI::IsMember({"loopback", "host"}))
+      ->capture_default_str();
   app.add_option("--states-topic", o.states_topic)->capture_default_str();
   app.add_option("--openap", o.openap_dir, "OpenAP data folder for the mass estimates of types other than the A320")
       ->check(CLI::ExistingDirectory);

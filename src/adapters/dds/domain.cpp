@@ -28,6 +28,12 @@ void filter_deadline_bookkeeping_noise() {
 
 }  // namespace
 
+std::string participant_profile_for_network(const std::string& network) {
+  if (network == "loopback") return "tma_participant_loopback";
+  if (network == "host") return "tma_participant";
+  throw std::invalid_argument("dds network '" + network + "': allowed are loopback, host");
+}
+
 Domain::Domain(const DomainSettings& settings) : settings_(settings), impl_(std::make_unique<Impl>()) {
   if (settings.domain_id < 0 || settings.domain_id > 232) {
     throw std::runtime_error("dds: domain id " + std::to_string(settings.domain_id) + " outside 0..232");

@@ -16,6 +16,15 @@ struct DomainSettings {
   std::string participant_name;  ///< shown by discovery tools; empty keeps the profile's
 };
 
+/// The deployments a setting chooses between (dds.network in the service's YAML, --network
+/// of the tools), and the participant profile of config/service/qos.xml each one uses:
+/// "loopback" (tma_participant_loopback: UDPv4 on 127.0.0.1 only, what a client restricted
+/// to the loopback interface can discover) and "host" (tma_participant: UDPv4 unicast and
+/// multicast discovery on the host's interfaces).
+inline const char* const kNetworks[] = {"loopback", "host"};
+/// The participant profile of `network`; throws std::invalid_argument naming the allowed values.
+std::string participant_profile_for_network(const std::string& network);
+
 class Domain {
  public:
   /// Throws std::runtime_error naming the file or profile when the XML file cannot be
