@@ -46,7 +46,9 @@ stop_advisord() {
 trap stop_advisord EXIT
 
 rc=0
-"$plant" config/scenarios/mixed.yaml --solver "$solver" --domain "$domain" --rate "$rate" --out "$out" || rc=$?
+# --network loopback: config/service/advisord.yaml's dds.network (every participant on 127.0.0.1).
+"$plant" config/scenarios/mixed.yaml --solver "$solver" --domain "$domain" --network loopback --rate "$rate" \
+  --out "$out" || rc=$?
 stop_advisord
 echo "demo: tma-plant exit code $rc; results in $out (results.json, trajectory.csv, advisord.log)"
 exit "$rc"

@@ -25,6 +25,9 @@ picture:
 dds:
   domain: 0
   qos_file: qos.xml
+  # loopback: the Quick start runs everything on this machine (tma-plant --network loopback).
+  # For sources or displays on other machines set host, and start the tools with --network host.
+  network: loopback
   topics:
     states: tma/aircraft_states
     frames: tma/surveillance_frames

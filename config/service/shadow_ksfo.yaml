@@ -18,3 +18,6 @@ picture:
 dds:
   domain: 0
   qos_file: qos.xml
+  # host (the default, tma-replay's too): the feed may come from another machine. All on one
+  # machine also works with loopback here and tma-replay --network loopback.
+  network: host

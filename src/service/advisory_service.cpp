@@ -124,8 +124,8 @@ AdvisoryService::AdvisoryService(ServiceConfig config, ServiceOptions options, S
     frame_reader_ = std::make_unique<dds::Reader<dds::FrameMessage>>(
         *domain_, config_.dds.topics.frames, dds::EndpointQos{"tma_frames_reader", std::nullopt}, fh);
   }
-  spdlog::info("{}: domain {}, {} clock, interval {} s at rate {} ({:.3f} s wall), backend {}, L={}, J_max={}",
-               config_.name, config_.dds.domain, realtime ? "realtime" : "lockstep", config_.interval_s(),
+  spdlog::info("{}: domain {}, network {}, {} clock, interval {} s at rate {} ({:.3f} s wall), backend {}, L={}, J_max={}",
+               config_.name, config_.dds.domain, config_.dds.network, realtime ? "realtime" : "lockstep", config_.interval_s(),
                config_.clock.rate, wall_interval_s, worker_->backend_name(), config_.solver.smc.particles,
                config_.solver.smc.iterations);
 }

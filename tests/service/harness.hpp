@@ -22,6 +22,12 @@ namespace tma::testing {
 inline std::string source_path(const std::string& rel) { return std::string(TMA_SOURCE_DIR) + "/" + rel; }
 inline std::string qos_file() { return source_path("config/service/qos.xml"); }
 inline std::string log_path(const std::string& name) { return ::testing::TempDir() + name + ".log"; }
+/// The network profile of the test service config (config/service/test/advisord.yaml's
+/// dds.network): every participant of a test uses it, tma-plant through --network and the
+/// test's own through kTestParticipantProfile (a loopback participant and a host one do
+/// not discover each other).
+inline constexpr const char* kTestNetwork = "loopback";
+inline constexpr const char* kTestParticipantProfile = "tma_participant_loopback";
 
 /// tma-advisord on the test config (config/service/test/advisord.yaml) and `domain`.
 inline std::unique_ptr<ChildProcess> start_advisord(int domain, const std::string& log,
@@ -35,7 +41,8 @@ inline std::unique_ptr<ChildProcess> start_advisord(int domain, const std::strin
 /// tma-plant on `scenario` and `domain`.
 inline std::unique_ptr<ChildProcess> start_plant(int domain, const std::string& scenario, const std::string& log,
                                                  std::vector<std::string> extra = {}) {
-  std::vector<std::string> args{TMA_PLANT_EXE, scenario, "--domain", std::to_string(domain), "--qos", qos_file()};
+  std::vector<std::string> args{TMA_PLANT_EXE, scenario, "--domain", std::to_string(domain), "--qos", qos_file(),
+                                "--network", kTestNetwork};
   args.insert(args.end(), extra.begin(), extra.end());
   return std::make_unique<ChildProcess>(args, log_path(log));
 }
@@ -63,6 +70,7 @@ class Display {
     dds::DomainSettings s;
     s.domain_id = domain;
     s.qos_file = qos_file();
+    s.participant_profile = kTestParticipantProfile;
     s.participant_name = "test-display";
     domain_ = std::make_unique<dds::Domain>(s);
     states_ = std::make_unique<dds::Writer<dds::StateMessage>>(*domain_, "tma/aircraft_states",

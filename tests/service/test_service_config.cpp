@@ -24,6 +24,11 @@ TEST(ServiceConfig, TheShippedConfigLoads) {
   EXPECT_EQ(c.solver.name, "cpu");
   EXPECT_EQ(c.wind.kind, WindKind::Correlated);  // as config/scenarios/mixed.yaml
   EXPECT_EQ(c.dds.qos_file, source("config/service/qos.xml"));
+  // The Quick start runs everything on one machine (scripts/demo.sh: tma-plant --network
+  // loopback); the tests' service too; shadow mode keeps the deployment's default, host.
+  EXPECT_EQ(c.dds.network, "loopback");
+  EXPECT_EQ(load_service_config(source("config/service/test/advisord.yaml")).dds.network, "loopback");
+  EXPECT_EQ(load_service_config(source("config/service/shadow_ksfo.yaml")).dds.network, "host");
   EXPECT_EQ(c.dds.topics.advisories, "tma/advisories");
   EXPECT_DOUBLE_EQ(c.picture.stale_after_s, 20.0);
   EXPECT_DOUBLE_EQ(c.picture.future_after_s, 20.0);

@@ -63,11 +63,11 @@ int run(tools::ReplayOptions& o, service::StopSignal& stop) {
   fs.states_topic = o.states_topic;
   fs.deadline_s = o.replay.interval_s / o.rate;
   tools::ReplayFeed feed(fs);
-  spdlog::info("tma-replay: {} flights, {} samples, {} to {} at rate {} ({} sampling, interval {} s) on domain {}",
+  spdlog::info("tma-replay: {} flights, {} samples, {} to {} at rate {} ({} sampling, interval {} s) on domain {} (network {})",
                plan.flights.size(), plan.counts.samples, traffic::format_iso8601_utc(start_s),
                traffic::format_iso8601_utc(end_s), o.rate,
                o.replay.sampling == replay::ReplaySampling::Interval ? "interval" : "recorded", o.replay.interval_s,
-               o.domain);
+               o.domain, o.network);
   if (o.wait_subscriber_s > 0) {
     spdlog::info("waiting up to {} s for a subscriber on '{}'", o.wait_subscriber_s, o.states_topic);
     const auto limit = std::chrono::duration<double>(o.wait_subscriber_s);
@@ -77,9 +77,9 @@ int run(tools::ReplayOptions& o, service::StopSignal& stop) {
     }
     if (stop.requested()) return 4;
     if (feed.states().matched_readers() < 1) {
-      spdlog::error("no subscriber matched '{}' on domain {} within {} s (a service that asks for a shorter Deadline "
+      spdlog::error("no subscriber matched '{}' on domain {} within {} s (network {}: the service's dds.network must be the same; a service that asks for a shorter Deadline "
                     "than interval / rate = {} s, i.e. runs faster or on a shorter interval, does not match)",
-                    o.states_topic, o.domain, o.wait_subscriber_s, fs.deadline_s);
+                    o.states_topic, o.domain, o.wait_subscriber_s, o.network, fs.deadline_s);
       return 3;
     }
   }

@@ -14,3 +14,6 @@ clock:
 dds:
   domain: 0
   qos_file: ../qos.xml
+  # Every test runs on this machine: tma-plant --network loopback, the tests' own participants
+  # tma_participant_loopback (tests/service/harness.hpp); InteropCyclone also runs it with host.
+  network: loopback

@@ -22,6 +22,8 @@
       <transport_descriptor>
         <transport_id>hostile_udp</transport_id>
         <type>UDPv4</type>
+        <!-- On 127.0.0.1, as the service of config/service/test/advisord.yaml (network: loopback). -->
+        <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="tma_hostile_participant">
@@ -29,6 +31,11 @@
         <name>hostile</name>
         <userTransports><transport_id>hostile_udp</transport_id></userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <initialPeersList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
+        </builtin>
       </rtps>
     </participant>
     <data_writer profile_name="tma_hostile_states_writer">

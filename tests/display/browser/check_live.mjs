@@ -31,7 +31,7 @@ async function main() {
   const url = await displayUrl(a.out);
   const cpu0 = cpuSeconds(display.pid), wall0 = Date.now();
   let advisord = startAdvisord(1);
-  const plant = start("plant", a.plant, [scenario, "--domain", a.domain, "--rate", "20", "--quiet",
+  const plant = start("plant", a.plant, [scenario, "--domain", a.domain, "--network", "loopback", "--rate", "20", "--quiet",
                                           "--out", path.join(a.out, "plant")]);
   const plantDone = new Promise((r) => plant.on("exit", (code) => r(code)));
 

@@ -55,7 +55,7 @@ async function main() {
     // late under load), and the plant starts when the display reads its states too.
     await waitLog(a.out, "display", [/advisories from 1 writer/, /status from 1 writer/], 15000);
     const cpu0 = cpuSeconds(display.pid), wall0 = Date.now();
-    const plant = children.start("plant", a.plant, [scenario, "--domain", a.domain, "--rate", "20", "--quiet",
+    const plant = children.start("plant", a.plant, [scenario, "--domain", a.domain, "--network", "loopback", "--rate", "20", "--quiet",
                                                     "--wait-readers", "2", "--out", path.join(a.out, "plant")]);
     const plantDone = new Promise((r) => plant.on("exit", (code) => r(code)));
     let conflictShot = false;

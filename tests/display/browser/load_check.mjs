@@ -38,7 +38,7 @@ async function main() {
     page.on("pageerror", (e) => failures.push(`page error: ${e.message}`));
     await page.goto(url);
     await waitConnected(page, 15000);
-    const plant = children.start("plant", a.plant, [scenario, "--domain", a.domain, "--rate", a.rate, "--quiet",
+    const plant = children.start("plant", a.plant, [scenario, "--domain", a.domain, "--network", "loopback", "--rate", a.rate, "--quiet",
                                                     "--out", path.join(a.out, "plant")]);
     const plantDone = new Promise((res) => plant.on("exit", (code) => res(code)));
     const cpu0 = cpuSeconds(display.pid), wall0 = Date.now();
