@@ -10,8 +10,11 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <map>
+#include <ostream>
 #include <optional>
 #include <set>
 
@@ -24,7 +27,6 @@ namespace {
 using namespace std::chrono_literals;
 using testing::ChildProcess;
 
-constexpr int kDomain = 170;
 // config/service/test/advisord.yaml: a 10 s update interval at clock rate 20.
 constexpr double kInterval_s = 10.0;
 constexpr double kRate = 20.0;
@@ -92,15 +94,75 @@ double seconds_between(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
 }
 
-TEST(InteropCyclone, CycloneClientIsAdvisedSeesEveryDisposalAndADefaultQosWriterIsHeard) {
-  CycloneClient client(kDomain, kWallInterval_s);
-  ChildProcess advisord({TMA_ADVISORD_EXE, source_path("config/service/test/advisord.yaml"), "--domain",
-                         std::to_string(kDomain), "--threads", "2"},
-                        log_path("interop_cyclone_advisord"));
+/// One deployment of the test: the network profile every participant uses and its domain.
+struct Network {
+  const char* name;  ///< dds.network in the service's YAML, tma-plant's --network
+  int domain;
+  /// The Cyclone side's CYCLONEDDS_URI; null: Cyclone's defaults (the variable unset).
+  const char* cyclone_uri;
+};
+
+// Cyclone restricted to 127.0.0.1: its only interface, no multicast (so discovery is unicast
+// to its peers), 127.0.0.1 as the peer, a participant index so that its unicast discovery
+// port is one a peer's initial-peer list probes (docs/dds-interface.md).
+constexpr const char* kCycloneLoopbackUri =
+    "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface address=\"127.0.0.1\"/></Interfaces>"
+    "<AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex>"
+    "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>";
+
+// gtest names the variants by it (ctest shows it instead of the struct's bytes).
+void PrintTo(const Network& n, std::ostream* os) { *os << n.name; }
+
+const Network kNetworks[] = {{"loopback", 180, kCycloneLoopbackUri}, {"host", 181, nullptr}};
+
+/// The test service config (config/service/test/advisord.yaml) with dds.network set to
+/// `network`, written to the test's temporary folder: its relative paths (airport, solver,
+/// qos_file) made absolute, as the copy no longer sits beside them. Empty (and a test
+/// failure) if the file no longer has the lines this rewrites.
+std::string service_config_for(const std::string& network) {
+  std::ifstream in(source_path("config/service/test/advisord.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string dir = source_path("config/service/test/");
+  const std::pair<std::string, std::string> edits[] = {
+      {"airport: ../../airports/", "airport: " + dir + "../../airports/"},
+      {"solver: solver.yaml", "solver: " + dir + "solver.yaml"},
+      {"qos_file: ../qos.xml", "qos_file: " + dir + "../qos.xml"},
+      {"network: loopback", "network: " + network},
+  };
+  for (const auto& [from, to] : edits) {
+    const std::size_t at = text.find(from);
+    if (at == std::string::npos) {
+      ADD_FAILURE() << "config/service/test/advisord.yaml has no '" << from << "'";
+      return "";
+    }
+    text.replace(at, from.size(), to);
+  }
+  const std::string path = ::testing::TempDir() + "interop_cyclone_advisord_" + network + ".yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+class InteropCyclone : public ::testing::TestWithParam<Network> {};
+
+TEST_P(InteropCyclone, CycloneClientIsAdvisedSeesEveryDisposalAndADefaultQosWriterIsHeard) {
+  const Network& net = GetParam();
+  const std::string config = service_config_for(net.name);
+  ASSERT_FALSE(config.empty());
+  // Read by Cyclone when the client's participant creates the domain (each test process
+  // creates it once; ctest runs each variant in a process of its own).
+  if (net.cyclone_uri != nullptr) {
+    ASSERT_EQ(setenv("CYCLONEDDS_URI", net.cyclone_uri, 1), 0);
+  } else {
+    ASSERT_EQ(unsetenv("CYCLONEDDS_URI"), 0);
+  }
+  const std::string tag = std::string("interop_cyclone_") + net.name;
+  CycloneClient client(net.domain, kWallInterval_s);
+  ChildProcess advisord({TMA_ADVISORD_EXE, config, "--domain", std::to_string(net.domain), "--threads", "2"},
+                        log_path(tag + "_advisord"));
   ChildProcess plant({TMA_PLANT_EXE, source_path("config/service/test/short_mixed.yaml"), "--domain",
-                      std::to_string(kDomain), "--qos", source_path("config/service/qos.xml"), "--rate",
-                      std::to_string(kRate), "--quiet"},
-                     log_path("interop_cyclone_plant"));
+                      std::to_string(net.domain), "--qos", source_path("config/service/qos.xml"), "--network",
+                      net.name, "--rate", std::to_string(kRate), "--quiet"},
+                     log_path(tag + "_plant"));
 
   // The client's aircraft are timed on the plant's clock (the service judges every source
   // against the source time it has learnt): the plant's newest sample time, run on at K.
@@ -219,7 +281,12 @@ TEST(InteropCyclone, CycloneClientIsAdvisedSeesEveryDisposalAndADefaultQosWriter
   EXPECT_NE(service_log.find("heard with lenient QoS: offered VOLATILE, asks TRANSIENT_LOCAL for late-joiner state"),
             std::string::npos)
       << service_log;
+  // The service ran the profile asked for (its log names it on start).
+  EXPECT_NE(service_log.find(std::string("network ") + net.name), std::string::npos) << service_log;
 }
+
+INSTANTIATE_TEST_SUITE_P(Networks, InteropCyclone, ::testing::ValuesIn(kNetworks),
+                         [](const ::testing::TestParamInfo<Network>& p) { return std::string(p.param.name); });
 
 }  // namespace
 }  // namespace tma::interop
