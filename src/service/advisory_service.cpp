@@ -70,6 +70,7 @@ AdvisoryService::AdvisoryService(ServiceConfig config, ServiceOptions options, S
   ds.qos_file = config_.dds.qos_file;
   ds.participant_profile = dds::participant_profile_for_network(config_.dds.network);
   ds.participant_name = config_.name;
+  if (config_.dds.security.enabled) ds.security = dds::security_files(config_.dds.security.dir, "service");
   domain_ = std::make_unique<dds::Domain>(ds);
   // Deadlines follow the (scaled) update interval in real time; a lockstep run is paced by
   // its source, so no deadline applies. Readers ask for 1.5 intervals: jitter is no miss.
@@ -124,8 +125,10 @@ AdvisoryService::AdvisoryService(ServiceConfig config, ServiceOptions options, S
     frame_reader_ = std::make_unique<dds::Reader<dds::FrameMessage>>(
         *domain_, config_.dds.topics.frames, dds::EndpointQos{"tma_frames_reader", std::nullopt}, fh);
   }
-  spdlog::info("{}: domain {}, network {}, {} clock, interval {} s at rate {} ({:.3f} s wall), backend {}, L={}, J_max={}",
-               config_.name, config_.dds.domain, config_.dds.network, realtime ? "realtime" : "lockstep", config_.interval_s(),
+  spdlog::info("{}: domain {}, network {}, DDS-Security {}, {} clock, interval {} s at rate {} ({:.3f} s wall), backend {}, L={}, J_max={}",
+               config_.name, config_.dds.domain, config_.dds.network,
+               config_.dds.security.enabled ? "on (" + config_.dds.security.dir + ", role service)" : std::string("off"),
+               realtime ? "realtime" : "lockstep", config_.interval_s(),
                config_.clock.rate, wall_interval_s, worker_->backend_name(), config_.solver.smc.particles,
                config_.solver.smc.iterations);
 }

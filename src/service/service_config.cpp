@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "adapters/config/airport_config.hpp"
+#include "adapters/config/config_error.hpp"
 #include "adapters/config/config_node.hpp"
 #include "adapters/config/wind_config.hpp"
 
@@ -70,6 +71,22 @@ DdsSettings read_dds(config::ConfigNode n, const std::string& file) {
   d.topics.advisories = t.text("advisories", d.topics.advisories);
   d.topics.status = t.text("status", d.topics.status);
   t.finish();
+  config::ConfigNode sec = n.child("security");
+  d.security.enabled = sec.boolean("enabled", false);
+  d.security.dir = relative_to(file, sec.text("dir", ""));
+  if (d.security.enabled) {
+    std::error_code ec;
+    if (d.security.dir.empty()) {
+      throw config::ConfigError(file, sec.key_path("dir"),
+                                "required when enabled is true: the folder made by scripts/dds-security.sh");
+    }
+    if (!std::filesystem::is_directory(d.security.dir, ec)) {
+      throw config::ConfigError(file, sec.key_path("dir"),
+                                "'" + d.security.dir + "' is not a folder (make it with scripts/dds-security.sh " +
+                                    d.security.dir + ")");
+    }
+  }
+  sec.finish();
   n.finish();
   return d;
 }

@@ -47,11 +47,20 @@ struct TopicNames {
   std::string status = "tma/service_status";
 };
 
+/// dds.security: DDS-Security on every participant of the deployment (off by default).
+struct DdsSecuritySettings {
+  bool enabled = false;
+  /// The folder scripts/dds-security.sh made (resolved relative to the config file); the
+  /// service takes its "service" role, tma-display (which follows this file) "display".
+  std::string dir;
+};
+
 struct DdsSettings {
   int domain = 0;
   std::string qos_file;  ///< resolved relative to the config file
   std::string network = "host";  ///< loopback | host: the participant profile (dds::kNetworks)
   TopicNames topics;
+  DdsSecuritySettings security;
 };
 
 struct ServiceConfig {

@@ -17,3 +17,9 @@ foreach(t test_service_dds_loop test_service_dds_robustness test_service_dds_bad
   target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/dds)
   add_dependencies(${t} tma-advisord tma-plant)
 endforeach()
+
+# DDS-Security (issue 20 item 4): scripts/dds-security.sh makes the material in a temp folder.
+tma_add_test(test_service_dds_security SOURCES test_security_dds.cpp LIBS tma_service)
+target_compile_definitions(test_service_dds_security PRIVATE ${TMA_SERVICE_IT_DEFS})
+target_include_directories(test_service_dds_security PRIVATE ${CMAKE_SOURCE_DIR}/tests/dds)
+add_dependencies(test_service_dds_security tma-advisord tma-plant)

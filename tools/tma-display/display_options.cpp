@@ -29,6 +29,10 @@ std::optional<int> parse_display_options(int argc, char** argv, DisplayOptions& 
                  "config/service/advisord.yaml in the working folder or a folder above the executable)")
       ->check(CLI::ExistingFile);
   app.add_option("--domain", o.domain, "live: DDS domain id (default: the service file's)")->check(CLI::Range(0, 232));
+  app.add_option("--security", o.security_dir,
+                 "live: DDS-Security on, with the display role of this folder (made by scripts/dds-security.sh; "
+                 "default: the service file's dds.security)")
+      ->check(CLI::ExistingDirectory);
   try {
     app.parse(argc, argv);
     parse_listen(listen, o.server);

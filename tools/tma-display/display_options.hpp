@@ -23,6 +23,9 @@ struct DisplayOptions {
   // Live (no --play).
   std::string service_file;  ///< the service's YAML: airport, solver, topics, QoS, domain
   std::optional<int> domain;  ///< overrides the service file's
+  /// DDS-Security material (scripts/dds-security.sh); empty: the service file's dds.security
+  /// (its dir when enabled). Either way the display takes the "display" role.
+  std::string security_dir;
 
   bool playback() const { return !play_dir.empty(); }
 };

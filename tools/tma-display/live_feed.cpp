@@ -30,6 +30,7 @@ std::function<void(std::uint32_t, const std::string&)> incompatible_warning(cons
 void run_live(const DisplayOptions& o, EventHub& hub, service::StopSignal& stop) {
   service::ServiceConfig cfg = service::load_service_config(o.service_file);
   if (o.domain) cfg.dds.domain = *o.domain;
+  if (!o.security_dir.empty()) cfg.dds.security = service::DdsSecuritySettings{true, o.security_dir};
   const double rate = o.rate.value_or(cfg.clock.rate);
   const double wall_interval_s = cfg.interval_s() / rate;
 
@@ -45,6 +46,7 @@ void run_live(const DisplayOptions& o, EventHub& hub, service::StopSignal& stop)
   ds.qos_file = cfg.dds.qos_file;
   ds.participant_profile = dds::participant_profile_for_network(cfg.dds.network);
   ds.participant_name = "tma-display";
+  if (cfg.dds.security.enabled) ds.security = dds::security_files(cfg.dds.security.dir, "display");
   dds::Domain domain(ds);
 
   dds::ReaderHandlers<dds::StateMessage> sh;

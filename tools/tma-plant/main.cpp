@@ -43,6 +43,10 @@ int main(int argc, char** argv) {
                  "multicast discovery (match the service's dds.network)")
       ->check(CLI::IsMember({"loopback", "host"}))
       ->capture_default_str();
+  app.add_option("--security", o.security_dir,
+                 "DDS-Security on, with the source role of this folder (made by scripts/dds-security.sh; the "
+                 "service's dds.security must be on too)")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--rate", o.rate, "clock rate K (real time): K times faster than real time")
       ->check(CLI::Range(0.01, 1000.0))->capture_default_str();
   app.add_flag("--lockstep", o.lockstep, "wait for each update's advisories (reproduces tma-sim exactly)");

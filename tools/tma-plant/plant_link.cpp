@@ -12,6 +12,7 @@ PlantLink::PlantLink(const PlantRunOptions& o, std::optional<double> wall_interv
   ds.qos_file = o.qos_file;
   ds.participant_profile = dds::participant_profile_for_network(o.network);
   ds.participant_name = "tma-plant";
+  if (!o.security_dir.empty()) ds.security = dds::security_files(o.security_dir, "source");
   domain_ = std::make_unique<dds::Domain>(ds);
   // States every interval; advisories expected as often, with 1.5 intervals allowed.
   std::optional<double> offered, requested;

@@ -88,12 +88,13 @@ PlantRunResult run_plant(const PlantSetup& setup, const PlantRunOptions& o, serv
   AdvisoryInbox inbox;
   PlantLink link(o, o.lockstep ? std::nullopt : std::optional<double>(wall_interval_s), inbox);
   const geodesy::LocalFrame frame = geodesy::make_local_frame(setup.airport);
-  spdlog::info("tma-plant: scenario {} ({} aircraft), {} on domain {} (network {}), waiting for the service",
+  spdlog::info("tma-plant: scenario {} ({} aircraft), {} on domain {} (network {}, DDS-Security {}), waiting for the service",
                setup.scenario.name, setup.scenario.aircraft.size(),
-               o.lockstep ? "lockstep" : fmt::format("rate {}", o.rate), o.domain, o.network);
+               o.lockstep ? "lockstep" : fmt::format("rate {}", o.rate), o.domain, o.network,
+               o.security_dir.empty() ? std::string("off") : "on (" + o.security_dir + ", role source)");
   if (!link.wait_for_service(duration_cast<milliseconds>(duration<double>(o.wait_service_s)), o.lockstep,
                              o.wait_readers)) {
-    spdlog::error("no advisory service (and {} reader(s) of the states) matched within {} s on domain {} (network {}: the service's dds.network must be the same)",
+    spdlog::error("no advisory service (and {} reader(s) of the states) matched within {} s on domain {} (network {}: the service's dds.network and dds.security must be the same)",
                   o.wait_readers, o.wait_service_s, o.domain, o.network);
     run.service_found = false;
     return run;

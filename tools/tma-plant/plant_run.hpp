@@ -26,6 +26,8 @@ struct PlantRunOptions {
   int domain = 0;
   std::string qos_file;
   std::string network = "host";  ///< loopback | host (dds::participant_profile_for_network)
+  /// DDS-Security material (scripts/dds-security.sh), role "source"; empty: security off.
+  std::string security_dir;
   service::TopicNames topics;
   bool lockstep = false;
   double rate = 1.0;                ///< real time: K times faster than real time

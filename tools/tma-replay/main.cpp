@@ -60,14 +60,15 @@ int run(tools::ReplayOptions& o, service::StopSignal& stop) {
   fs.domain = o.domain;
   fs.qos_file = o.qos_file;
   fs.network = o.network;
+  fs.security_dir = o.security_dir;
   fs.states_topic = o.states_topic;
   fs.deadline_s = o.replay.interval_s / o.rate;
   tools::ReplayFeed feed(fs);
-  spdlog::info("tma-replay: {} flights, {} samples, {} to {} at rate {} ({} sampling, interval {} s) on domain {} (network {})",
+  spdlog::info("tma-replay: {} flights, {} samples, {} to {} at rate {} ({} sampling, interval {} s) on domain {} (network {}, DDS-Security {})",
                plan.flights.size(), plan.counts.samples, traffic::format_iso8601_utc(start_s),
                traffic::format_iso8601_utc(end_s), o.rate,
                o.replay.sampling == replay::ReplaySampling::Interval ? "interval" : "recorded", o.replay.interval_s,
-               o.domain, o.network);
+               o.domain, o.network, o.security_dir.empty() ? std::string("off") : "on (" + o.security_dir + ", role source)");
   if (o.wait_subscriber_s > 0) {
     spdlog::info("waiting up to {} s for a subscriber on '{}'", o.wait_subscriber_s, o.states_topic);
     const auto limit = std::chrono::duration<double>(o.wait_subscriber_s);
@@ -77,7 +78,7 @@ int run(tools::ReplayOptions& o, service::StopSignal& stop) {
     }
     if (stop.requested()) return 4;
     if (feed.states().matched_readers() < 1) {
-      spdlog::error("no subscriber matched '{}' on domain {} within {} s (network {}: the service's dds.network must be the same; a service that asks for a shorter Deadline "
+      spdlog::error("no subscriber matched '{}' on domain {} within {} s (network {}: the service's dds.network and dds.security must be the same; a service that asks for a shorter Deadline "
                     "than interval / rate = {} s, i.e. runs faster or on a shorter interval, does not match)",
                     o.states_topic, o.domain, o.wait_subscriber_s, o.network, fs.deadline_s);
       return 3;

@@ -15,6 +15,7 @@ struct FeedSettings {
   int domain = 0;
   std::string qos_file;
   std::string network = "host";  ///< loopback | host (dds::participant_profile_for_network)
+  std::string security_dir;      ///< DDS-Security material (scripts/dds-security.sh); empty: off
   std::string states_topic;
   /// Offered per-aircraft Deadline: the interval in wall time (interval / K). The service's
   /// reader asks for 1.5 of its own wall interval, so with the same interval and rate the two

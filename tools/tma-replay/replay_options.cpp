@@ -35,6 +35,10 @@ std::optional<ReplayOptions> parse_replay_options(int argc, char** argv, int& ex
                  "multicast discovery (match the service's dds.network)")
       ->check(CLI::IsMember({"loopback", "host"}))
       ->capture_default_str();
+  app.add_option("--security", o.security_dir,
+                 "DDS-Security on, with the source role of this folder (made by scripts/dds-security.sh; the "
+                 "service's dds.security must be on too)")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--states-topic", o.states_topic)->capture_default_str();
   app.add_option("--openap", o.openap_dir, "OpenAP data folder for the mass estimates of types other than the A320")
       ->check(CLI::ExistingDirectory);

@@ -16,6 +16,7 @@ struct ReplayOptions {
   int domain = 0;
   std::string qos_file;
   std::string network = "host";      ///< loopback | host: the participant profile
+  std::string security_dir;          ///< DDS-Security material, role "source"; empty: off
   std::string states_topic = "tma/aircraft_states";
   std::string openap_dir;            ///< mass estimates; empty: the built-in A320
   double wait_subscriber_s = 30.0;   ///< at start: how long to wait for a state reader; 0 = do not wait

@@ -47,6 +47,7 @@ target_link_libraries(tma_adapters_dds_conversion PUBLIC tma_core tma_dds_types)
 add_library(tma_adapters_dds STATIC
   domain.cpp
   endpoints.cpp
+  security.cpp
 )
 target_include_directories(tma_adapters_dds PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(tma_adapters_dds PRIVATE ${TMA_WARNINGS})

@@ -1,5 +1,6 @@
 #include "domain.hpp"
 
+#include <filesystem>
 #include <regex>
 #include <stdexcept>
 
@@ -24,6 +25,34 @@ namespace {
 /// The filter keeps every other message. Process-wide; setting it again is harmless.
 void filter_deadline_bookkeeping_noise() {
   fdds::Log::SetErrorStringFilter(std::regex("^(?!Could not set (the )?next deadline in the history)"));
+}
+
+/// "file://" and the absolute path: Fast DDS 2.9's plugins take "file://" + the path and
+/// refuse "file:" alone ("Unsupported URI format", PKIDH.cpp, seen).
+std::string file_uri(const std::string& path) {
+  return "file://" + std::filesystem::absolute(path).lexically_normal().string();
+}
+
+/// The DDS-Security properties of Fast DDS 2.9 (docs "Security": PKI-DH, Access-Permissions,
+/// AES-GCM-GMAC) on the participant's PropertyPolicy. Throws naming a missing file: Fast DDS
+/// itself would only log it and fail to create the participant.
+void apply_security(const SecurityFiles& f, fdds::DomainParticipantQos& qos) {
+  const std::string missing = first_missing_security_file(f);
+  if (!missing.empty()) {
+    throw std::runtime_error("dds security: " + missing +
+                             ": missing or unreadable (make the material with scripts/dds-security.sh DIR)");
+  }
+  auto& props = qos.properties().properties();
+  auto set = [&props](const std::string& name, const std::string& value) { props.emplace_back(name, value); };
+  set("dds.sec.auth.plugin", "builtin.PKI-DH");
+  set("dds.sec.auth.builtin.PKI-DH.identity_ca", file_uri(f.identity_ca));
+  set("dds.sec.auth.builtin.PKI-DH.identity_certificate", file_uri(f.certificate));
+  set("dds.sec.auth.builtin.PKI-DH.private_key", file_uri(f.private_key));
+  set("dds.sec.access.plugin", "builtin.Access-Permissions");
+  set("dds.sec.access.builtin.Access-Permissions.permissions_ca", file_uri(f.permissions_ca));
+  set("dds.sec.access.builtin.Access-Permissions.governance", file_uri(f.governance));
+  set("dds.sec.access.builtin.Access-Permissions.permissions", file_uri(f.permissions));
+  set("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
 }
 
 }  // namespace
@@ -51,6 +80,7 @@ Domain::Domain(const DomainSettings& settings) : settings_(settings), impl_(std:
     throw std::runtime_error(settings.qos_file + ": no participant profile '" + settings.participant_profile + "'");
   }
   if (!settings.participant_name.empty()) qos.name(settings.participant_name);
+  if (settings.security.enabled()) apply_security(settings.security, qos);
   impl_->qos_file = settings.qos_file;
   // The listener takes discovery's callbacks only (no status: StatusMask::none(), so every
   // endpoint's statuses stay with its own WaitSet).
@@ -58,7 +88,11 @@ Domain::Domain(const DomainSettings& settings) : settings_(settings), impl_(std:
                                                    impl_->writers.get(), fdds::StatusMask::none());
   if (impl_->participant == nullptr) {
     throw std::runtime_error("dds: cannot create a participant on domain " + std::to_string(settings.domain_id) +
-                             " with profile '" + settings.participant_profile + "'");
+                             " with profile '" + settings.participant_profile + "'" +
+                             (settings.security.enabled()
+                                  ? " and DDS-Security (certificate " + settings.security.certificate +
+                                        ": Fast DDS refused the identity, governance or permissions; its log says why)"
+                                  : std::string()));
   }
 }
 

@@ -7,6 +7,8 @@
 #include <memory>
 #include <string>
 
+#include "security.hpp"
+
 namespace tma::dds {
 
 struct DomainSettings {
@@ -14,6 +16,10 @@ struct DomainSettings {
   std::string qos_file;          ///< XML profiles (config/service/qos.xml); required
   std::string participant_profile = "tma_participant";
   std::string participant_name;  ///< shown by discovery tools; empty keeps the profile's
+  /// DDS-Security: empty (the default) leaves the domain open; else the participant
+  /// authenticates with these files, and its endpoints are checked against its permissions
+  /// (a topic, writer or reader they do not grant fails to be created).
+  SecurityFiles security;
 };
 
 /// The deployments a setting chooses between (dds.network in the service's YAML, --network
@@ -28,7 +34,8 @@ std::string participant_profile_for_network(const std::string& network);
 class Domain {
  public:
   /// Throws std::runtime_error naming the file or profile when the XML file cannot be
-  /// loaded, a profile is missing or the participant cannot be created. (Fast DDS only logs
+  /// loaded, a profile is missing, a security file is missing or the participant cannot be
+  /// created (with security: a certificate, key or signed document Fast DDS refused). (Fast DDS only logs
   /// a bad XML file; we check its return codes.)
   explicit Domain(const DomainSettings& settings);
   /// Deletes the participant's contained entities, then the participant.
