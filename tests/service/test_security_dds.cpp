@@ -7,10 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <thread>
 
@@ -184,26 +186,44 @@ LockstepRun lockstep(int domain, const std::string& config, const std::string& t
   return r;
 }
 
+/// The plant's lockstep round trip line: "p50 X ms, mean Y ms" (NaN when absent).
+std::pair<double, double> round_trip_ms(const std::string& plant_output) {
+  std::smatch m;
+  if (!std::regex_search(plant_output, m, std::regex(R"(round trip .*: (\d+) steps, p50 ([0-9.]+) ms, mean ([0-9.]+) ms)"))) {
+    return {std::nan(""), std::nan("")};
+  }
+  return {std::stod(m[2].str()), std::stod(m[3].str())};
+}
+
 // The permitted roles still work: a secured service and a secured plant fly the short mixed
 // scenario in lockstep, and every aircraft is advised at every step (the plant stops with
-// "did not all arrive" otherwise), all land or leave. The same run open, right after, for the
-// cost of security (printed).
+// "did not all arrive" otherwise), all land or leave. The same run open, alternately, twice
+// each, for the cost of security: the plant's per-step round trip (frame written to its
+// advisories and status in) is printed, not asserted (a shared 2-core machine).
 TEST(DdsSecurity, SecuredServiceAndPlantFlyTheScenarioAndEveryAircraftIsAdvised) {
   REQUIRE_MATERIAL();
-  const LockstepRun secured = lockstep(190, service_config("sec_lockstep", material().good), "sec_lockstep",
-                                       {"--security", material().good});
-  ASSERT_TRUE(secured.plant_rc) << secured.plant_output << "\n--- tma-advisord ---\n" << secured.service_output;
-  EXPECT_EQ(*secured.plant_rc, 0) << secured.plant_output << "\n--- tma-advisord ---\n" << secured.service_output;
-  EXPECT_EQ(secured.plant_output.find("did not all arrive"), std::string::npos) << secured.plant_output;
-  EXPECT_NE(secured.plant_output.find("total: 2 landed, 2 exited, 0 failed"), std::string::npos) << secured.plant_output;
-  EXPECT_NE(secured.plant_output.find("DDS-Security on"), std::string::npos) << secured.plant_output;
-  EXPECT_NE(secured.service_output.find("DDS-Security on"), std::string::npos) << secured.service_output;
+  const std::string secured_config = service_config("sec_lockstep", material().good);
+  const std::string open_config = service_config("open_lockstep", "");
+  for (int round = 0; round < 2; ++round) {
+    const LockstepRun secured = lockstep(190, secured_config, "sec_lockstep", {"--security", material().good});
+    ASSERT_TRUE(secured.plant_rc) << secured.plant_output << "\n--- tma-advisord ---\n" << secured.service_output;
+    EXPECT_EQ(*secured.plant_rc, 0) << secured.plant_output << "\n--- tma-advisord ---\n" << secured.service_output;
+    EXPECT_EQ(secured.plant_output.find("did not all arrive"), std::string::npos) << secured.plant_output;
+    EXPECT_NE(secured.plant_output.find("total: 2 landed, 2 exited, 0 failed"), std::string::npos)
+        << secured.plant_output;
+    EXPECT_NE(secured.plant_output.find("DDS-Security on"), std::string::npos) << secured.plant_output;
+    EXPECT_NE(secured.service_output.find("DDS-Security on"), std::string::npos) << secured.service_output;
 
-  const LockstepRun open = lockstep(191, service_config("open_lockstep", ""), "open_lockstep", {});
-  ASSERT_TRUE(open.plant_rc) << open.plant_output;
-  EXPECT_NE(open.plant_output.find("total: 2 landed, 2 exited, 0 failed"), std::string::npos) << open.plant_output;
-  std::printf("[ lockstep short_mixed ] secured %.2f s, open %.2f s (plant start to exit)\n", secured.wall_s,
-              open.wall_s);
+    const LockstepRun open = lockstep(191, open_config, "open_lockstep", {});
+    ASSERT_TRUE(open.plant_rc) << open.plant_output;
+    EXPECT_NE(open.plant_output.find("total: 2 landed, 2 exited, 0 failed"), std::string::npos) << open.plant_output;
+    const auto [sec_p50, sec_mean] = round_trip_ms(secured.plant_output);
+    const auto [open_p50, open_mean] = round_trip_ms(open.plant_output);
+    EXPECT_FALSE(std::isnan(sec_p50)) << secured.plant_output;
+    std::printf("[ lockstep short_mixed, round %d ] round trip per step: secured p50 %.2f ms mean %.2f ms, "
+                "open p50 %.2f ms mean %.2f ms; plant start to exit: secured %.2f s, open %.2f s\n",
+                round + 1, sec_p50, sec_mean, open_p50, open_mean, secured.wall_s, open.wall_s);
+  }
 }
 
 // Outsiders on the secured domain: a participant with no certificate (Fast DDS's open

@@ -128,6 +128,7 @@ PlantRunResult run_plant(const PlantSetup& setup, const PlantRunOptions& o, serv
       f.ids.push_back(sc.aircraft[i].id);
     }
     link.frames().write(f);
+    const SteadyTime frame_sent = steady_clock::now();
     const std::string news =
         dds::incompatible_readers_news(link.states().offered_incompatible_qos(), incompatible_seen, "states writer");
     if (!news.empty()) spdlog::warn("{}", news);
@@ -151,6 +152,7 @@ PlantRunResult run_plant(const PlantSetup& setup, const PlantRunOptions& o, serv
                       o.step_timeout_s);
         break;
       }
+      run.round_trip_ms.push_back(duration<double, std::milli>(steady_clock::now() - frame_sent).count());
     } else {
       // Fly the interval; advisories arrive meanwhile. Drift-free: step k+1 at start + (k+1) P.
       if (stop.wait_until(clock.at(static_cast<std::uint64_t>(step + 1)))) {
@@ -203,6 +205,15 @@ PlantRunResult run_plant(const PlantSetup& setup, const PlantRunOptions& o, serv
                      st.updates, st.deadline_met, st.updates ? 100.0 * st.deadline_met / st.updates : 0.0,
                      st.updates ? st.solve_ms_sum / st.updates : 0.0, st.solve_ms_max, st.fallback_advisories,
                      run.unadvised_steps);
+  if (!run.round_trip_ms.empty()) {
+    std::vector<double> rt = run.round_trip_ms;
+    std::sort(rt.begin(), rt.end());
+    double sum = 0.0;
+    for (double v : rt) sum += v;
+    out << fmt::format("lockstep round trip (frame written to its advisories and status in): {} steps, "
+                       "p50 {:.2f} ms, mean {:.2f} ms, max {:.2f} ms\n",
+                       rt.size(), rt[rt.size() / 2], sum / static_cast<double>(rt.size()), rt.back());
+  }
   return run;
 }
 

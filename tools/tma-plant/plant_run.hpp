@@ -58,6 +58,8 @@ struct PlantRunResult {
   bool service_found = true;
   bool stopped = false;      ///< by SIGINT/SIGTERM
   std::string service_backend;  ///< as the service's status said
+  /// Lockstep: per step, wall ms from its frame written to all its advisories and status in.
+  std::vector<double> round_trip_ms;
 };
 
 /// Writes `advisories` as CSV: step, time_s, id, update, the controller terms and flags.
