@@ -12,6 +12,7 @@ PACKAGES=(
   libcpp-httplib-dev  # tma-display's HTTP server
   cyclonedds-dev cyclonedds-tools libcycloneddsidl0  # tests/interop: a client on another DDS vendor (0.10.2)
   chromium            # tma-display's browser test (headless; driven by playwright-core)
+  openssl             # scripts/dds-security.sh: the DDS-Security CA, certificates and signed permissions
 )
 
 missing=()
