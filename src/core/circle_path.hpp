@@ -23,8 +23,15 @@ struct CirclePath {
   real length_m;  ///< tangent plus arc
 };
 
+/// The path before its heading is taken: the tangent's direction as a unit vector, and the
+/// length. The intercept field compares two paths' lengths and needs the heading of one.
+struct CircleTangent {
+  real ex, ey;    ///< unit vector along the tangent, in the frame
+  real length_m;  ///< tangent plus arc
+};
+
 /// The point must lie outside the circle (|P - C| > r); on the circle the tangent is empty.
-TMA_HD inline CirclePath circle_path(RunwayPoint p, real side, real r) {
+TMA_HD inline CircleTangent circle_tangent(RunwayPoint p, real side, real r) {
   // |P - C|^2 = d^2 - 2 side r y + r^2 >= r^2, so a tangent exists; everything below is
   // vector algebra, with an atan2 only for the two angles.
   const real cy = side * r;
@@ -50,7 +57,14 @@ TMA_HD inline CirclePath circle_path(RunwayPoint p, real side, real r) {
   // rounding can put it past, adding a whole turn (2 pi R, 94 km at 15 km) to the distance
   // to go. Such a sweep is 0.
   if (sweep > kTwoPi - kSweepRoundingRad) sweep = 0.0f;
-  return {fast_atan2(ey, ex), tangent_len + r * sweep};
+  return {ex, ey, tangent_len + r * sweep};
+}
+
+TMA_HD inline real circle_tangent_heading(const CircleTangent& t) { return fast_atan2(t.ey, t.ex); }
+
+TMA_HD inline CirclePath circle_path(RunwayPoint p, real side, real r) {
+  const CircleTangent t = circle_tangent(p, side, r);
+  return {circle_tangent_heading(t), t.length_m};
 }
 
 } // namespace tma

@@ -165,10 +165,8 @@ BackendStatus CpuBackend::resample_and_perturb(int iteration) {
         const Control* src = &controls_[static_cast<std::size_t>(a) * stride() + static_cast<std::size_t>(i * h_)];
         Control* dst = &scratch_[static_cast<std::size_t>(l) * stride() + static_cast<std::size_t>(i * h_)];
         const EnvelopeLimits phase = task_envelope(env, problem_.tasks[static_cast<std::size_t>(i)]);
-        for (int k = 0; k < h_; ++k) dst[k] = perturb_control(phase, settings_.perturbation, src[k], rng);
-        if (limits_control_changes(phase)) {
-          limit_plan_changes(phase, flown_control(problem_.tasks[static_cast<std::size_t>(i)]), dst, h_);
-        }
+        perturb_plan(phase, settings_.perturbation, flown_control(problem_.tasks[static_cast<std::size_t>(i)]), src,
+                     dst, h_, rng);
       }
     }
   });

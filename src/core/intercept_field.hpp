@@ -61,10 +61,10 @@ TMA_HD inline real e4_arc_length_m(real d_m, real abs_theta_rad) {
 /// turn circles) to J heading inbound, then `join_m` along the axis.
 TMA_HD inline void tangent_and_turn(RunwayPoint q, const FlowFieldSettings& f, real join_m, real& heading,
                                     real& distance_m) {
-  const CirclePath up = circle_path(q, 1.0f, f.turn_radius_m);
-  const CirclePath lo = circle_path(q, -1.0f, f.turn_radius_m);
-  const CirclePath& best = up.length_m <= lo.length_m ? up : lo;
-  heading = best.heading;
+  const CircleTangent up = circle_tangent(q, 1.0f, f.turn_radius_m);
+  const CircleTangent lo = circle_tangent(q, -1.0f, f.turn_radius_m);
+  const CircleTangent& best = up.length_m <= lo.length_m ? up : lo;
+  heading = circle_tangent_heading(best);  // of the shorter one only: an atan2 saved a step
   distance_m = best.length_m + join_m;
 }
 

@@ -56,23 +56,39 @@ TMA_HD inline Control limit_control_change(const EnvelopeLimits& e, const Contro
 /// Applies limit_control_change along one aircraft's plan of h steps, from the control
 /// flown now when it is known. The envelope's bounds hold afterwards too: `from` is inside
 /// them and the projection moves each control towards it.
+TMA_HD inline Control limited_control(const EnvelopeLimits& e, const Control* before, Control c) {
+  if (before != nullptr) c = limit_control_change(e, *before, c);
+  // A control flown under other limits (a profile changed mid-flight) can lie outside
+  // these bounds: the bounds win over the rate.
+  c.bank_rad = clamp_real(c.bank_rad, -e.bank_max_rad, e.bank_max_rad);
+  c.climb_rad = clamp_real(c.climb_rad, e.climb_min_rad, e.climb_max_rad);
+  c.throttle = clamp_real(c.throttle, e.throttle_min, 1.0f);
+  return c;
+}
+
 TMA_HD inline void limit_plan_changes(const EnvelopeLimits& e, const Control* flown, Control* plan, int h) {
-  for (int k = 0; k < h; ++k) {
-    Control c = plan[k];
-    if (k > 0) c = limit_control_change(e, plan[k - 1], c);
-    else if (flown != nullptr) c = limit_control_change(e, *flown, c);
-    // A control flown under other limits (a profile changed mid-flight) can lie outside
-    // these bounds: the bounds win over the rate.
-    c.bank_rad = clamp_real(c.bank_rad, -e.bank_max_rad, e.bank_max_rad);
-    c.climb_rad = clamp_real(c.climb_rad, e.climb_min_rad, e.climb_max_rad);
-    c.throttle = clamp_real(c.throttle, e.throttle_min, 1.0f);
-    plan[k] = c;
-  }
+  for (int k = 0; k < h; ++k) plan[k] = limited_control(e, k > 0 ? &plan[k - 1] : flown, plan[k]);
 }
 
 /// Whether any change limit is set (the report's formulation has none).
 TMA_HD inline bool limits_control_changes(const EnvelopeLimits& e) {
   return e.climb_change_max_rad > 0.0f || e.bank_change_max_rad > 0.0f || e.throttle_change_max > 0.0f;
+}
+
+/// Algorithm 1's "perturb" of one aircraft's plan `from` into `to`, then, where change
+/// limits are set, limit_plan_changes of the result, in one pass that writes each control
+/// once (the GPU's resampling kernel writes global memory; reading back what it wrote
+/// doubled that kernel's time). The same plan as perturbing and then limiting.
+TMA_HD inline void perturb_plan(const EnvelopeLimits& e, const PerturbationSigma& p, const Control* flown,
+                                const Control* from, Control* to, int h, RngStream& rng) {
+  const bool limited = limits_control_changes(e);
+  Control before = flown != nullptr ? *flown : Control{};
+  for (int k = 0; k < h; ++k) {
+    Control c = perturb_control(e, p, from[k], rng);
+    if (limited) c = limited_control(e, k > 0 || flown != nullptr ? &before : nullptr, c);
+    to[k] = c;
+    before = c;
+  }
 }
 
 /// The control an aircraft flies now, when its task knows it (AircraftTask::has_previous).

@@ -214,18 +214,27 @@ __global__ void resample_perturb_kernel(ProblemView pv, int particles, std::uint
   const Control* from = src + static_cast<std::size_t>(a) * n * h + i * h;
   Control* to = dst + static_cast<std::size_t>(l) * n * h + i * h;
   const EnvelopeLimits phase = task_envelope(pv.model.envelope, pv.tasks[i]);
-  for (int k = 0; k < h; ++k) to[k] = perturb_control(phase, sigma, from[k], rng);
-  if (limits_control_changes(phase)) limit_plan_changes(phase, flown_control(pv.tasks[i]), to, h);
+  perturb_plan(phase, sigma, flown_control(pv.tasks[i]), from, to, h, rng);
 }
 
 int blocks_for(int count, int threads) { return (count + threads - 1) / threads; }
+
+/// The block size the device's occupancy calculator gives `kernel` (`fallback` if it fails).
+template <typename Kernel>
+int occupancy_block_size(Kernel kernel, int fallback) {
+  int min_grid = 0, block = 0;
+  return cudaOccupancyMaxPotentialBlockSize(&min_grid, &block, kernel) == cudaSuccess && block > 0 ? block : fallback;
+}
 
 }  // namespace
 
 struct CudaBackend::Impl {
   CudaBackendSettings cfg;
   BackendStatus status;
-  int threads_per_particle_kernel = 128;
+  /// Block sizes of the per-particle kernels, each from the device's occupancy calculator
+  /// for that kernel: one size for all launched air_track_kernel with resample_perturb's,
+  /// more threads than its registers allow once the resampling kernel needed fewer.
+  int init_threads = 128, air_track_threads = 128, resample_threads = 128;
   int sm_count = 1;
   std::size_t max_shared_bytes = 48 * 1024;  ///< per block, with the opt-in (device property)
   SmcSettings settings;
@@ -265,11 +274,9 @@ CudaBackend::CudaBackend(CudaBackendSettings settings) : impl_(std::make_unique<
     impl_->sm_count = prop.multiProcessorCount;
     impl_->max_shared_bytes = prop.sharedMemPerBlockOptin;
   }
-  // Launch size of the per-particle kernels from the device's occupancy calculator.
-  int min_grid = 0, block = 0;
-  if (cudaOccupancyMaxPotentialBlockSize(&min_grid, &block, resample_perturb_kernel) == cudaSuccess && block > 0) {
-    impl_->threads_per_particle_kernel = block;
-  }
+  impl_->init_threads = occupancy_block_size(init_controls_kernel, impl_->init_threads);
+  impl_->air_track_threads = occupancy_block_size(air_track_kernel, impl_->air_track_threads);
+  impl_->resample_threads = occupancy_block_size(resample_perturb_kernel, impl_->resample_threads);
 }
 
 CudaBackend::~CudaBackend() = default;
@@ -327,7 +334,7 @@ BackendStatus CudaBackend::load(const SmcProblem& problem, const SmcSettings& se
   std::vector<unsigned char> mask = warm ? warm_mask : std::vector<unsigned char>(static_cast<std::size_t>(m.n), 0);
   TMA_TRY(check(cudaMemcpy(m.warm.get(), w.data(), stride * sizeof(Control), cudaMemcpyHostToDevice), "copy warm"));
   TMA_TRY(check(cudaMemcpy(m.warm_mask.get(), mask.data(), mask.size(), cudaMemcpyHostToDevice), "copy warm mask"));
-  const int tpb = m.threads_per_particle_kernel;
+  const int tpb = m.init_threads;
   init_controls_kernel<<<blocks_for(settings.particles, tpb), tpb>>>(
       m.view, settings.particles, warm_particles, settings.hold_initial_controls ? 1 : 0, settings.seed, update, settings.perturbation, m.warm.get(),
       m.warm_mask.get(), m.controls.get());
@@ -376,7 +383,7 @@ BackendStatus CudaBackend::evaluate(int iteration, int samples) {
                                   "block of this device has (" + std::to_string(m.max_shared_bytes) + " B)");
   }
   const int grid = blocks_for(m.settings.particles, layout.particles_per_block);
-  const int tpb = m.threads_per_particle_kernel;
+  const int tpb = m.air_track_threads;
   const int tracks_count = m.settings.particles * m.n;
   air_track_kernel<<<blocks_for(tracks_count, tpb), tpb>>>(m.view, m.controls.get(), m.settings.particles,
                                                            m.trig.get(), m.tracks.get());
@@ -430,7 +437,7 @@ BackendStatus CudaBackend::resample_and_perturb(int iteration) {
   cdf_kernel<<<m.n, kScanThreads>>>(m.log_w.get(), m.survival.get(), m.settings.particles, m.n, m.last_samples,
                                     m.settings.infeasible_survival_gain, m.h, m.cdf.get());
   TMA_TRY(check(cudaGetLastError(), "cdf_kernel launch"));
-  const int tpb = m.threads_per_particle_kernel;
+  const int tpb = m.resample_threads;
   resample_perturb_kernel<<<blocks_for(m.settings.particles * m.n, tpb), tpb>>>(
       m.view, m.settings.particles, m.settings.seed, m.update, iteration, m.settings.perturbation, m.cdf.get(),
       m.controls.get(), m.scratch.get());

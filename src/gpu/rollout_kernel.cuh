@@ -33,16 +33,15 @@ constexpr unsigned kFullWarp = 0xffffffffu;
 
 /// Largest block: any particle's warps fit in one (TMA_ROLLOUT_REGISTERS allows it).
 constexpr int kMaxRolloutThreads = 1024;
-/// Registers a rollout thread may use: 48 lets 4 blocks of 320 threads (N = 10) share a
-/// multiprocessor instead of 3 at 64, which was 1.8 % faster on an H100 (321.7 against
-/// 327.5 ms per update, one run) despite about 200 bytes of spills; 48 x 1024 threads
-/// still fit one multiprocessor's 64 K registers. Since the flyable formulation's terms, 64
-/// is faster again (364.0 against 371.5 ms per update with solver/report_flyable.yaml,
-/// 324.9 against 332.7 with report.yaml, 56 slower than both: one H100 run at 3052cb1);
-/// the switch waits for the equivalence tests at 64 on a device. -DTMA_ROLLOUT_REGISTERS=...
-/// in the CUDA flags builds another count, to time it.
+/// Registers a rollout thread may use. 48 let 4 blocks of 320 threads (N = 10) share a
+/// multiprocessor instead of 3 at 64, and was 1.8 % faster on an H100 before the flyable
+/// formulation's terms (321.7 against 327.5 ms per update); with them, 64 is faster: 364.0
+/// against 371.5 ms (report_flyable) and 324.9 against 332.7 (report), one run on one
+/// H100, 2026-12-23, while 56 was slower than both; 64 x 1024 threads fit one
+/// multiprocessor's 64 K registers. -DTMA_ROLLOUT_REGISTERS=... in the CUDA flags times
+/// other counts.
 #ifndef TMA_ROLLOUT_REGISTERS
-#define TMA_ROLLOUT_REGISTERS 48
+#define TMA_ROLLOUT_REGISTERS 64
 #endif
 
 /// How one particle's aircraft map onto warps.

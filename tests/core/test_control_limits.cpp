@@ -1,10 +1,13 @@
 // The rate limits that keep a plan flyable (smc_kernels.hpp): throttle (signed: below 0 the
-// speed brakes), bank and climb change by their limits, whatever the particle asked.
+// speed brakes), bank and climb change by their limits; and perturbing then limiting in one pass gives the very plan of the two passes.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 #include <vector>
 
+#include "core/philox.hpp"
 #include "core/smc_kernels.hpp"
 
 namespace tma {
@@ -42,6 +45,27 @@ TEST(ControlLimits, PlansKeepEveryRateAndBound) {
   EXPECT_NEAR(plan[4].throttle, -0.2f, 1e-6f);  // the speed brakes: the same signed rate
   EXPECT_NEAR(plan[5].throttle, -0.5f, 1e-6f);
   EXPECT_NEAR(plan[6].throttle, -0.2f, 1e-6f);
+}
+
+TEST(ControlLimits, PerturbingAndLimitingInOnePassIsTheTwoPasses) {
+  const EnvelopeLimits e = flyable_limits();
+  const PerturbationSigma sigma{0.4f, 5.0f * kDegToRad, 2.0f * kDegToRad};
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<float> throttle(-1.0f, 1.0f), angle(-0.3f, 0.3f);
+  const int h = 12;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Control> from(h);
+    for (Control& c : from) c = Control{throttle(gen), angle(gen), 0.2f * angle(gen)};
+    const Control flown{throttle(gen), angle(gen), 0.0f};
+    const Control* flown_or_none = trial % 3 == 0 ? nullptr : &flown;
+    RngStream two_rng(7, RngPurpose::Perturbation, 1, 2, static_cast<std::uint32_t>(trial), 0);
+    RngStream one_rng = two_rng;
+    std::vector<Control> two(h), one(h);
+    for (int k = 0; k < h; ++k) two[k] = perturb_control(e, sigma, from[k], two_rng);
+    limit_plan_changes(e, flown_or_none, two.data(), h);
+    perturb_plan(e, sigma, flown_or_none, from.data(), one.data(), h, one_rng);
+    ASSERT_EQ(std::memcmp(one.data(), two.data(), sizeof(Control) * h), 0) << "trial " << trial;
+  }
 }
 
 }  // namespace
