@@ -18,6 +18,8 @@ add_library(tma_core STATIC
   plant.cpp
   smc_optimiser.cpp
   smc_problem.cpp
+  separation_culling.cpp
+  plan_quality.cpp
   thread_pool.cpp
   wind_covariance.cpp
   wind_field.cpp

@@ -50,6 +50,10 @@ struct SeparationMinima {
   /// winds, so plans sit right at the minimum and the true wind's tail can close it; a
   /// buffer, as controllers keep one, covers that. 0 is the report's formulation.
   real planning_buffer_m = 0.0f;
+  /// Skip the checks of pairs that cannot come within the minima inside the horizon
+  /// (separation_culling.hpp): exact, the same plans and weights as checking every pair,
+  /// in less time where most pairs are far apart. Off only to compare.
+  bool cull_distant_pairs = true;
 };
 
 /// Landing envelope in the arrival runway's frame (SPEC E6, report eqs TO_init).

@@ -46,6 +46,9 @@ enum class RngPurpose : std::uint32_t {
   /// Seeds of the GPU's optional cuRAND XORWOW disturbance streams, one per (particle,
   /// sample, warp of the particle); not the CPU's numbers.
   XorwowSeeds = 6,
+  /// The winds a chosen plan is scored in afterwards (plan_quality.hpp), none of which
+  /// the optimiser saw.
+  PlanEvaluation = 7,
 };
 
 /// Uniform in the open interval (0, 1) from the top 24 of 32 random bits.

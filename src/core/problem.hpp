@@ -1,6 +1,8 @@
 #pragma once
 /// @file problem.hpp
 /// @brief One MPC update's optimisation problem in plain, device-friendly form.
+#include <cstdint>
+
 #include "aircraft_state.hpp"
 #include "approach_profile_params.hpp"
 #include "model_settings.hpp"
@@ -41,6 +43,10 @@ struct AircraftTask {
   /// capped energy height at the start of the horizon.
   real fuel_per_energy_kg_per_m = 0;
   real start_energy_m = 0;
+  /// Bit j set: the rollouts check this aircraft's separation from aircraft j
+  /// (separation_partners.hpp); cull_separation_pairs clears the pairs that cannot meet
+  /// inside the horizon. Every bit by default: a problem made by hand checks every pair.
+  std::uint64_t separation_partners = ~std::uint64_t{0};
 };
 
 /// The guidance an arrival follows this update: the configured field, its join point moved

@@ -26,6 +26,7 @@
 #include "philox.hpp"
 #include "problem.hpp"
 #include "separation.hpp"
+#include "separation_partners.hpp"
 #include "smc_kernels.hpp"
 #include "wind_disturbance.hpp"
 
@@ -332,7 +333,7 @@ TMA_HD inline void rollout_sample(const ProblemView& pv, const Control* controls
     for (int i = 0; i < n; ++i) {
       if (!checks_separation(landed_before[i], out[i])) continue;
       for (int j = i + 1; j < n; ++j) {
-        if (!checks_separation(landed_before[j], out[j])) continue;
+        if (!checks_pair(pv, i, j) || !checks_separation(landed_before[j], out[j])) continue;
         if (!separated(planning, s[i], s[j])) {
           const int level = separation_level(planning, s[i], s[j]);
           note_separation_loss(out[i], k, level);

@@ -10,6 +10,7 @@
 #include "flow_field.hpp"
 #include "fuel_flow.hpp"
 #include "path_stretch.hpp"
+#include "separation_culling.hpp"
 #include "thrust.hpp"
 
 namespace tma {
@@ -111,6 +112,7 @@ void prepare_tasks(SmcProblem& problem) {
       t.climb_recovery = t.initial.z_m < profile_height_m(t.profile, t.start_distance_m) - m.profile.recovery_below_m;
     }
   }
+  cull_separation_pairs(problem);  // after climb_recovery: it widens the climb limit the bounds use
 }
 
 } // namespace tma

@@ -16,7 +16,8 @@
 /// - the aircraft positions after each step, for the separation checks (report eq.
 ///   avoidance): aircraft i checks i + 1 .. i + n / 2 (mod n), so every pair is checked by
 ///   one of its aircraft (the pairs n / 2 apart, for even n, by both), and a loss raises a
-///   flag for both aircraft: the losses the CPU finds by checking every pair.
+///   flag for both aircraft: the losses the CPU finds by checking every pair. Of those it
+///   checks only the pairs the update's culling kept (separation_culling.hpp), as the CPU.
 /// The per-(particle, aircraft) log-weights and steps held are summed over the lanes by
 /// shuffles.
 #include <cuda_runtime.h>
@@ -163,6 +164,15 @@ __global__ void __maxnreg__(TMA_ROLLOUT_REGISTERS)
   // every flag raised is cleared by its owner before the next check.
   for (int a = 0; a < A; ++a) lost_flags[(slot + a * warps) * kWarpLanes + lane] = 0u;
   const real dt = pv.model.dt_s;
+  // The pairs each of this thread's aircraft checks (separation_partners.hpp): offsets d
+  // of i + d with bit d - 1, the pairs cull_separation_pairs left; the same for every
+  // particle and sample, and for the warp's lanes, which walk the set bits together.
+  const int reach = separation_reach(n);
+  std::uint64_t partners[A];
+  for (int a = 0; a < A; ++a) {
+    const int i = slot + a * warps;
+    partners[a] = i < n ? partner_offsets(pv, i, reach) : 0u;
+  }
 
   // Every thread of a block passes the same barriers: the loops below have block-uniform
   // bounds, and threads without work (a particle or sample past the end) only skip it.
@@ -238,7 +248,6 @@ __global__ void __maxnreg__(TMA_ROLLOUT_REGISTERS)
           }
         }
       };
-      const int reach = separation_reach(n);
       auto pair_lost = [&](int a, int i, int d) {  // of aircraft i and i + d, in the lane's sample
         const float4 o = positions[(i + d) * kWarpLanes + lane];  // i + d < n + reach: no wrap
         AircraftState other;
@@ -265,10 +274,11 @@ __global__ void __maxnreg__(TMA_ROLLOUT_REGISTERS)
           if (out[a].landed_step != 0) landed_before[a] = true;
           if (!checks[a]) continue;
           bool any = false;  // the common case: one predicate, no stores
-          for (int d = 1; d <= reach; ++d) any |= pair_lost(a, i, d);
+          for (std::uint64_t m = partners[a]; m != 0u; m &= m - 1u) any |= pair_lost(a, i, __ffsll(static_cast<long long>(m)));
           if (any) {  // which pairs: flag both aircraft of each, with the loss's severity
             unsigned worst = 0u;
-            for (int d = 1; d <= reach; ++d) {
+            for (std::uint64_t m = partners[a]; m != 0u; m &= m - 1u) {
+              const int d = __ffsll(static_cast<long long>(m));
               if (!pair_lost(a, i, d)) continue;
               const unsigned severity = pair_severity(a, i, d);
               worst = severity > worst ? severity : worst;

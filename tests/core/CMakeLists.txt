@@ -6,6 +6,7 @@ tma_add_test(test_core
     test_control_limits.cpp
     test_costs.cpp
     test_determinism.cpp
+    test_separation_culling.cpp
     test_dynamics.cpp
     test_flow_field.cpp
     test_flight_quality.cpp

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <string>
 #include <tuple>
@@ -12,6 +13,7 @@
 #include "core/entry_states.hpp"
 #include "core/performance.hpp"
 #include "core/rollout.hpp"
+#include "core/separation_partners.hpp"
 #include "core/smc_optimiser.hpp"
 #include "gpu/cuda_backend.hpp"
 #include "model_probe.hpp"
@@ -261,6 +263,50 @@ TEST(GpuWeights, MatchTheCpuWithTheFlyableFormulation) {
     SCOPED_TRACE(hold ? "held initial controls" : "per-step initial controls");
     double lost = 0.0;
     expect_weights_match(fleet(4, 3, WindGridSettings{}, flyable_model()), &lost, hold);
+  }
+}
+
+// Pair culling (core/separation_culling.hpp) on the GPU: the kernel walks each aircraft's
+// kept partners instead of every pair, and its weights, survival and resampled plans are
+// bit for bit those of checking every pair, with one aircraft a thread and with two (over
+// a warp's width of aircraft). Across the ring of arrivals pairs are culled.
+TEST(GpuWeights, CulledPairsGiveTheWeightsOfCheckingEveryPair) {
+  SKIP_WITHOUT_GPU();
+  for (auto [arrivals, departures] : {std::pair{12, 4}, std::pair{17, 17}}) {
+    SCOPED_TRACE(std::to_string(arrivals) + " arrivals, " + std::to_string(departures) + " departures");
+    const SmcProblem culled = fleet(arrivals, departures);
+    SmcProblem every = culled;
+    every.model.separation.cull_distant_pairs = false;
+    prepare_tasks(every);
+    int pairs_culled = 0;
+    const ProblemView v = culled.view();
+    for (int i = 0; i < v.n_aircraft; ++i) {
+      for (int j = i + 1; j < v.n_aircraft; ++j) pairs_culled += checks_pair(v, i, j) ? 0 : 1;
+    }
+    ASSERT_GT(pairs_culled, 0) << "nothing culled: nothing tested";
+    std::printf("%d of %d pairs culled\n", pairs_culled, v.n_aircraft * (v.n_aircraft - 1) / 2);
+    SmcSettings s;
+    s.particles = 2048;
+    gpu::CudaBackend a, b;
+    ASSERT_OK(a.load(culled, s, 3, {}, {}));
+    ASSERT_OK(b.load(every, s, 3, {}, {}));
+    for (int iteration : {1, 2, 3}) {
+      const int samples = s.schedule.samples(iteration);
+      ASSERT_OK(a.evaluate(iteration, samples));
+      ASSERT_OK(b.evaluate(iteration, samples));
+      std::vector<double> wa, wb;
+      ASSERT_OK(a.download_log_weights(wa));
+      ASSERT_OK(b.download_log_weights(wb));
+      ASSERT_EQ(wa.size(), wb.size());
+      EXPECT_EQ(0, std::memcmp(wa.data(), wb.data(), wa.size() * sizeof(double))) << "iteration " << iteration;
+      ASSERT_OK(a.resample_and_perturb(iteration));
+      ASSERT_OK(b.resample_and_perturb(iteration));
+      std::vector<Control> ca, cb;
+      ASSERT_OK(a.download_controls(ca));
+      ASSERT_OK(b.download_controls(cb));
+      ASSERT_EQ(ca.size(), cb.size());
+      EXPECT_EQ(0, std::memcmp(ca.data(), cb.data(), ca.size() * sizeof(Control))) << "iteration " << iteration;
+    }
   }
 }
 

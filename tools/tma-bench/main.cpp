@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -19,6 +20,8 @@
 #include "adapters/config/solver_config.hpp"
 #include "core/cpu_backend.hpp"
 #include "core/performance.hpp"
+#include "core/plan_quality.hpp"
+#include "core/separation_partners.hpp"
 #include "core/smc_optimiser.hpp"
 #include "gpu/backend_factory.hpp"
 #if defined(TMA_HAVE_CUDA)
@@ -40,6 +43,12 @@ struct Row {
   double rollouts_per_s = 0, aircraft_steps_per_s = 0;
   double ratio = 0;  ///< GPU aircraft-steps/s over CPU's, same N and L
   std::string failure;  ///< why the backend stopped (empty: every update ran)
+  bool culled = true;       ///< separation pairs culled (separation_culling.hpp)
+  int pairs_checked = 0;    ///< pairs the rollouts check, of n (n - 1) / 2
+  /// The chosen plans' quality (plan_quality.hpp) over the timed updates, each with its
+  /// own random numbers (the update index): mean and standard deviation of the objective,
+  /// and the mean fraction of evaluation winds in which every aircraft met every constraint.
+  double objective_mean = 0, objective_sd = 0, feasible_mean = 0;
 };
 
 SmcProblem make_problem(const config::ScenarioConfig& sc, const ModelSettings& model, int n) {
@@ -72,9 +81,21 @@ int launched_block_threads(const RolloutBackend& backend) {
   return 0;
 }
 
+int pairs_checked(const SmcProblem& p) {
+  const ProblemView v = p.view();
+  int kept = 0;
+  for (int i = 0; i < v.n_aircraft; ++i) {
+    for (int j = i + 1; j < v.n_aircraft; ++j) kept += checks_pair(v, i, j) ? 1 : 0;
+  }
+  return kept;
+}
+
+/// Evaluation winds per chosen plan, drawn apart from the optimiser's (plan_quality.hpp).
+constexpr std::uint64_t kQualitySeed = 20261224;
+
 Row measure(RolloutBackend& backend, const std::string& name, const SmcProblem& p, SmcSettings s, int repeats,
-            int block_asked) {
-  std::vector<double> ms;
+            int block_asked, int quality_samples) {
+  std::vector<double> ms, objectives, feasible;
   SmcResult last = run_smc(backend, p, s, 1000, {}, {});  // warm-up: allocation, module load
   for (int r = 0; r < repeats && last.status.ok; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -83,6 +104,11 @@ Row measure(RolloutBackend& backend, const std::string& name, const SmcProblem& 
     if (!last.status.ok) {
       std::cerr << name << ": " << last.status.reason << "\n";
       break;
+    }
+    if (quality_samples > 0) {
+      const PlanQuality q = plan_quality(p, last.best.controls, quality_samples, kQualitySeed);
+      objectives.push_back(q.mean_objective);
+      feasible.push_back(q.feasible_fraction);
     }
   }
   std::sort(ms.begin(), ms.end());
@@ -100,21 +126,39 @@ Row measure(RolloutBackend& backend, const std::string& name, const SmcProblem& 
   row.rollouts = last.rollouts;
   row.rollouts_per_s = static_cast<double>(last.rollouts) / (row.median_ms * 1e-3);
   row.aircraft_steps_per_s = row.rollouts_per_s * p.n_aircraft() * p.model.horizon;
+  row.culled = p.model.separation.cull_distant_pairs;
+  row.pairs_checked = pairs_checked(p);
+  if (!objectives.empty()) {
+    const double count = static_cast<double>(objectives.size());
+    double sum = 0, sum_sq = 0, held = 0;
+    for (std::size_t k = 0; k < objectives.size(); ++k) {
+      sum += objectives[k];
+      sum_sq += objectives[k] * objectives[k];
+      held += feasible[k];
+    }
+    row.objective_mean = sum / count;
+    row.objective_sd = count > 1 ? std::sqrt(std::max(0.0, (sum_sq - sum * sum / count) / (count - 1))) : 0.0;
+    row.feasible_mean = held / count;
+  }
   return row;
 }
 
 void print(const std::vector<Row>& rows, std::ostream& out) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-6s %4s %8s %5s %6s %8s %12s %6s %12s %12s %14s %9s\n", "backend", "N", "L", "J",
-                "block", "launched", "ms/update", "iters", "rollouts", "rollouts/s", "acft-steps/s", "GPU/CPU");
+  std::snprintf(line, sizeof line, "%-6s %4s %8s %5s %6s %8s %12s %6s %12s %12s %14s %9s %11s %9s %8s %8s\n", "backend",
+                "N", "L", "J", "block", "launched", "ms/update", "iters", "rollouts", "rollouts/s", "acft-steps/s",
+                "GPU/CPU", "pairs", "objective", "sd", "feasible");
   out << line;
   for (const Row& r : rows) {
-    std::snprintf(line, sizeof line, "%-6s %4d %8d %5d %6s %8s %12.1f %6d %12.4g %12.4g %14.4g %9s\n", r.backend.c_str(),
-                  r.aircraft, r.particles, r.iterations_asked, r.block_asked > 0 ? std::to_string(r.block_asked).c_str() : "-",
-                  r.block_launched > 0 ? std::to_string(r.block_launched).c_str() : "-",
-                  r.median_ms, r.iterations_done,
+    const std::string pairs = std::to_string(r.pairs_checked) + "/" + std::to_string(r.aircraft * (r.aircraft - 1) / 2) +
+                              (r.culled ? "" : "*");
+    std::snprintf(line, sizeof line, "%-6s %4d %8d %5d %6s %8s %12.1f %6d %12.4g %12.4g %14.4g %9s %11s %9.4f %8.4f %8.3f\n",
+                  r.backend.c_str(), r.aircraft, r.particles, r.iterations_asked,
+                  r.block_asked > 0 ? std::to_string(r.block_asked).c_str() : "-",
+                  r.block_launched > 0 ? std::to_string(r.block_launched).c_str() : "-", r.median_ms, r.iterations_done,
                   static_cast<double>(r.rollouts), r.rollouts_per_s, r.aircraft_steps_per_s,
-                  r.ratio > 0 ? (std::to_string(static_cast<long long>(r.ratio + 0.5)) + "x").c_str() : "-");
+                  r.ratio > 0 ? (std::to_string(static_cast<long long>(r.ratio + 0.5)) + "x").c_str() : "-",
+                  pairs.c_str(), r.objective_mean, r.objective_sd, r.feasible_mean);
     out << line;
     if (!r.failure.empty()) out << "       FAILED: " << r.failure << "\n";
   }
@@ -133,6 +177,11 @@ nlohmann::json row_json(const Row& r) {
           {"rollouts_per_s", r.rollouts_per_s},
           {"aircraft_steps_per_s", r.aircraft_steps_per_s},
           {"gpu_over_cpu", r.ratio},
+          {"culled", r.culled},
+          {"pairs_checked", r.pairs_checked},
+          {"objective_mean", r.objective_mean},
+          {"objective_sd", r.objective_sd},
+          {"feasible_mean", r.feasible_mean},
           {"failure", r.failure}};
 }
 
@@ -160,6 +209,9 @@ int main(int argc, char** argv) {
   std::vector<int> blocks{32, 64, 128, 256, 512, 1024};
   int repeats = 3, cpu_iterations = 0, cpu_max_particles = 10240, cpu_max_aircraft = 10, cpu_threads = 0, device = 0;
   bool no_gpu = false, no_cpu = false, xorwow = false;
+  std::vector<int> iterations;  // J_max values (empty: the profile's)
+  std::string cull = "profile";
+  int quality_samples = 256;
   app.add_option("--scenario", scenario,
                  "bench scenario (first N aircraft; default: config/scenarios/bench.yaml in the working folder or a "
                  "folder above the executable)");
@@ -180,6 +232,14 @@ int main(int argc, char** argv) {
   app.add_flag("--no-gpu", no_gpu);
   app.add_flag("--no-cpu", no_cpu);
   app.add_flag("--xorwow", xorwow, "GPU rows draw the disturbances with cuRAND XORWOW instead of Philox");
+  app.add_option("--iterations", iterations, "J_max values to time, each a row (default: the profile's)");
+  app.add_option("--cull", cull,
+                 "separation pairs culled (core/separation_culling.hpp): profile (its separation.cull_distant_pairs), "
+                 "on, off, or both (every row twice; '*' marks the rows that check every pair)")
+      ->check(CLI::IsMember({"profile", "on", "off", "both"}));
+  app.add_option("--quality-samples", quality_samples,
+                 "winds each chosen plan is scored in afterwards (core/plan_quality.hpp; 0: none)")
+      ->check(CLI::Range(0, 100000));
   CLI11_PARSE(app, argc, argv);
   try {
     if (scenario.empty()) scenario = config::find_default_file("config/scenarios/bench.yaml", "--scenario");
@@ -213,25 +273,37 @@ int main(int argc, char** argv) {
             << "; GPU disturbances " << (xorwow ? "cuRAND XORWOW" : "Philox") << "\n";
   CpuBackend cpu(cpu_threads);
   std::vector<Row> rows;
+  if (iterations.empty()) iterations.push_back(sv.smc.iterations);
+  std::vector<bool> cull_settings;
+  if (cull == "profile") cull_settings = {sv.model.separation.cull_distant_pairs};
+  if (cull == "on" || cull == "both") cull_settings.push_back(true);
+  if (cull == "off" || cull == "both") cull_settings.push_back(false);
   for (int n : aircraft) {
     if (n > static_cast<int>(sc.scenario.aircraft.size())) continue;
-    const SmcProblem p = make_problem(sc, sv.model, n);
-    for (int l : particles) {
-      SmcSettings s = sv.smc;
-      s.particles = l;
-      s.warm_start = false;
-      double cpu_rate = 0;
-      if (!no_cpu && l <= cpu_max_particles && n <= cpu_max_aircraft) {
-        SmcSettings sc_cpu = s;
-        if (cpu_iterations > 0) sc_cpu.iterations = cpu_iterations;
-        rows.push_back(measure(cpu, "cpu", p, sc_cpu, repeats, 0));
-        cpu_rate = rows.back().aircraft_steps_per_s;
-        print({rows.back()}, std::cerr);
-      }
-      if (gpu) {
-        rows.push_back(measure(*gpu, "cuda", p, s, repeats, 128));
-        if (cpu_rate > 0) rows.back().ratio = rows.back().aircraft_steps_per_s / cpu_rate;
-        print({rows.back()}, std::cerr);
+    for (bool culled : cull_settings) {
+      ModelSettings model = sv.model;
+      model.separation.cull_distant_pairs = culled;
+      const SmcProblem p = make_problem(sc, model, n);
+      for (int l : particles) {
+        for (int j_max : iterations) {
+          SmcSettings s = sv.smc;
+          s.particles = l;
+          s.iterations = j_max;
+          s.warm_start = false;
+          double cpu_rate = 0;
+          if (!no_cpu && l <= cpu_max_particles && n <= cpu_max_aircraft) {
+            SmcSettings sc_cpu = s;
+            if (cpu_iterations > 0) sc_cpu.iterations = cpu_iterations;
+            rows.push_back(measure(cpu, "cpu", p, sc_cpu, repeats, 0, quality_samples));
+            cpu_rate = rows.back().aircraft_steps_per_s;
+            print({rows.back()}, std::cerr);
+          }
+          if (gpu) {
+            rows.push_back(measure(*gpu, "cuda", p, s, repeats, 128, quality_samples));
+            if (cpu_rate > 0) rows.back().ratio = rows.back().aircraft_steps_per_s / cpu_rate;
+            print({rows.back()}, std::cerr);
+          }
+        }
       }
     }
   }
@@ -244,7 +316,7 @@ int main(int argc, char** argv) {
       SmcSettings s = sv.smc;
       s.particles = 10240;
       s.warm_start = false;
-      sweep.push_back(measure(g, "cuda", p, s, repeats, b));
+      sweep.push_back(measure(g, "cuda", p, s, repeats, b, 0));
     }
   }
 #endif

@@ -47,6 +47,7 @@ void read_separation(ConfigNode n, SeparationMinima& s) {
   read_in_units(n, "horizontal_nm", s.horizontal_m, kNmToM, 0.5, 20);
   read_in_units(n, "vertical_ft", s.vertical_m, kFtToM, 100, 5000);
   read_in_units(n, "planning_buffer_nm", s.planning_buffer_m, kNmToM, 0, 5);
+  s.cull_distant_pairs = n.boolean("cull_distant_pairs", s.cull_distant_pairs);
   n.finish();
 }
 
