@@ -20,6 +20,7 @@ add_library(tma_core STATIC
   smc_problem.cpp
   separation_culling.cpp
   plan_quality.cpp
+  final_selection.cpp
   thread_pool.cpp
   wind_covariance.cpp
   wind_field.cpp

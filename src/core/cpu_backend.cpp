@@ -120,6 +120,8 @@ BackendStatus CpuBackend::best(BestParticle& out) {
   out.controls.assign(c, c + stride());
   const double* lw = &log_w_[static_cast<std::size_t>(best_l) * static_cast<std::size_t>(n_)];
   out.log_weight.assign(lw, lw + n_);
+  out.survival.assign(&survival_[static_cast<std::size_t>(best_l) * static_cast<std::size_t>(n_)],
+                      &survival_[static_cast<std::size_t>(best_l) * static_cast<std::size_t>(n_)] + n_);
   return BackendStatus::success();
 }
 

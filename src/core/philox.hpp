@@ -49,6 +49,8 @@ enum class RngPurpose : std::uint32_t {
   /// The winds a chosen plan is scored in afterwards (plan_quality.hpp), none of which
   /// the optimiser saw.
   PlanEvaluation = 7,
+  /// The winds FinalSelection::Composed compares its two candidates in (final_selection.hpp).
+  FinalSelection = 8,
 };
 
 /// Uniform in the open interval (0, 1) from the top 24 of 32 random bits.

@@ -28,6 +28,7 @@ struct BestParticle {
   int samples = 0;                   ///< samples each weight accumulated
   std::vector<Control> controls;     ///< [n_aircraft * H]
   std::vector<double> log_weight;    ///< [n_aircraft], -inf where a constraint failed
+  std::vector<double> survival;      ///< [n_aircraft], smc_kernels.hpp survival_of over the samples
   int failed_aircraft = 0;           ///< aircraft with zero weight in this particle
 };
 

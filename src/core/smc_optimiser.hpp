@@ -14,6 +14,10 @@ namespace tma {
 struct SmcResult {
   BackendStatus status;
   BestParticle best;          ///< the chosen plan (largest product of weights)
+  /// FinalSelection::BestOfIterations: the plan came from an earlier iteration than the
+  /// last one run, and the run stopped because the best plan had stalled.
+  bool earlier_plan = false;
+  bool stalled = false;
   int iterations_done = 0;
   bool stopped_early = false; ///< the budget ended the run before J_max
   long long rollouts = 0;     ///< particle-samples simulated (each covers all aircraft)

@@ -33,6 +33,21 @@ struct PerturbationSigma {
   real climb_rad = 0.5f * kDegToRad;
 };
 
+/// How the plan is chosen (report "Final Sample Selection").
+enum class FinalSelection {
+  /// The report's: the particle of the last iteration with the largest product of its
+  /// aircraft's weights.
+  LastIteration,
+  /// The best particle of any iteration whose weights took at least incumbent_min_samples
+  /// samples, ranked per sample (final_selection.hpp). Resampling is per aircraft, so late
+  /// in a run an aircraft's plans and its neighbours' are mixed across particles, and with
+  /// hundreds of samples behind each weight no particle may hold every aircraft feasible:
+  /// on the bench scenario (N = 10, L = 10,240, the report's schedule) every plan chosen
+  /// at J_max = 100 failed a constraint in the winds it was scored in afterwards, while
+  /// those of J_max = 50 held in all of them (tma-bench, README "The GPU backend").
+  BestOfIterations,
+};
+
 struct SmcSettings {
   int particles = 10240;       ///< L
   int iterations = 100;        ///< J_max
@@ -51,6 +66,15 @@ struct SmcSettings {
   /// exp(gain * mean predicted steps held) (smc_kernels.hpp resampling_log_weight).
   double infeasible_survival_gain = 2.0;
   int threads = 0;  ///< CPU backend worker threads; 0 = all hardware threads
+  FinalSelection final_selection = FinalSelection::LastIteration;
+  /// BestOfIterations: the fewest samples an iteration's weights need for its best particle
+  /// to compete (the first iterations' 3 to 8 samples let a lucky plan look best), and the
+  /// winds the best of the earlier iterations and the last one are compared in at the end.
+  int incumbent_min_samples = 32;
+  int final_selection_samples = 128;
+  /// BestOfIterations: stop once the best plan has not improved for this many iterations
+  /// that compete (0: run to J_max), the adaptive end of a run (issue 21 item 2).
+  int stop_after_stalled_iterations = 0;
 };
 
 /// Total samples per particle over a full update (SPEC E1: 15,362 with the defaults).

@@ -426,6 +426,10 @@ BackendStatus CudaBackend::best(BestParticle& out) {
   TMA_TRY(check(cudaMemcpy(out.log_weight.data(), m.log_w.get() + static_cast<std::size_t>(l) * m.n,
                            static_cast<std::size_t>(m.n) * sizeof(double), cudaMemcpyDeviceToHost),
                 "copy best log weights"));
+  out.survival.resize(static_cast<std::size_t>(m.n));
+  TMA_TRY(check(cudaMemcpy(out.survival.data(), m.survival.get() + static_cast<std::size_t>(l) * m.n,
+                           static_cast<std::size_t>(m.n) * sizeof(double), cudaMemcpyDeviceToHost),
+                "copy best survival"));
   out.failed_aircraft = 0;
   for (double v : out.log_weight) out.failed_aircraft += std::isinf(v) && v < 0;
   return BackendStatus::success();

@@ -10,6 +10,7 @@ tma_add_test(test_core
     test_dynamics.cpp
     test_flow_field.cpp
     test_flight_quality.cpp
+    test_final_selection.cpp
     test_fuel_estimates.cpp
     test_intercept_field.cpp
     test_path_stretch.cpp
@@ -21,4 +22,4 @@ tma_add_test(test_core
     test_plant_release.cpp
     test_reference_flight.cpp
     test_resampling.cpp
-  LIBS tma_core)
+  LIBS tma_core tma_adapters_config)

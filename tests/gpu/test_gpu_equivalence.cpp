@@ -350,6 +350,31 @@ TEST(GpuBackend, WholeOptimiserReachesTheCpuPlanQuality) {
 // is compared with the CPU's. For the same controls its weights are not the Philox ones (the
 // option is in use) but about as many are feasible, and the whole optimiser reaches the
 // CPU's plan quality with it.
+// FinalSelection::BestOfIterations on the device: each competing iteration's best comes
+// back with its survival, the stall stop ends the run, and the plan is as good as the CPU's.
+TEST(GpuBackend, BestOfIterationsReachesTheCpuPlanQuality) {
+  SKIP_WITHOUT_GPU();
+  const SmcProblem p = fleet(3, 3);
+  SmcSettings s;
+  s.particles = 2048;
+  s.iterations = 40;
+  s.final_selection = FinalSelection::BestOfIterations;
+  s.incumbent_min_samples = 8;
+  s.stop_after_stalled_iterations = 6;
+  CpuBackend cpu(0);
+  gpu::CudaBackend gpu_backend;
+  const SmcResult rc = run_smc(cpu, p, s, 0, {}, {});
+  const SmcResult rg = run_smc(gpu_backend, p, s, 0, {}, {});
+  ASSERT_TRUE(rc.status.ok && rg.status.ok) << rg.status.reason;
+  ASSERT_EQ(rg.best.survival.size(), static_cast<std::size_t>(p.n_aircraft()));
+  int fc = 0, fg = 0;
+  const double sc = plan_score(p, rc.best, &fc), sg = plan_score(p, rg.best, &fg);
+  std::printf("CPU: %d iterations, score %.4f; GPU: %d iterations, score %.4f\n", rc.iterations_done, sc,
+              rg.iterations_done, sg);
+  EXPECT_LE(fg, fc);
+  EXPECT_GT(sg, sc - 0.02);
+}
+
 TEST(GpuBackend, XorwowDisturbancesReachTheCpuPlanQuality) {
   SKIP_WITHOUT_GPU();
   gpu::CudaBackendSettings xorwow_settings;

@@ -49,6 +49,9 @@ struct Row {
   /// own random numbers (the update index): mean and standard deviation of the objective,
   /// and the mean fraction of evaluation winds in which every aircraft met every constraint.
   double objective_mean = 0, objective_sd = 0, feasible_mean = 0;
+  bool best_of_iterations = false;  ///< FinalSelection::BestOfIterations
+  int earlier_picks = 0;            ///< timed updates whose plan came from an earlier iteration
+  double iterations_mean = 0;       ///< iterations run, mean over the timed updates (a stall stops early)
 };
 
 SmcProblem make_problem(const config::ScenarioConfig& sc, const ModelSettings& model, int n) {
@@ -96,6 +99,8 @@ constexpr std::uint64_t kQualitySeed = 20261224;
 Row measure(RolloutBackend& backend, const std::string& name, const SmcProblem& p, SmcSettings s, int repeats,
             int block_asked, int quality_samples) {
   std::vector<double> ms, objectives, feasible;
+  int row_earlier = 0, row_runs = 0;
+  double row_iterations = 0;
   SmcResult last = run_smc(backend, p, s, 1000, {}, {});  // warm-up: allocation, module load
   for (int r = 0; r < repeats && last.status.ok; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -105,6 +110,9 @@ Row measure(RolloutBackend& backend, const std::string& name, const SmcProblem& 
       std::cerr << name << ": " << last.status.reason << "\n";
       break;
     }
+    row_earlier += last.earlier_plan ? 1 : 0;
+    row_iterations += last.iterations_done;
+    ++row_runs;
     if (quality_samples > 0) {
       const PlanQuality q = plan_quality(p, last.best.controls, quality_samples, kQualitySeed);
       objectives.push_back(q.mean_objective);
@@ -127,6 +135,9 @@ Row measure(RolloutBackend& backend, const std::string& name, const SmcProblem& 
   row.rollouts_per_s = static_cast<double>(last.rollouts) / (row.median_ms * 1e-3);
   row.aircraft_steps_per_s = row.rollouts_per_s * p.n_aircraft() * p.model.horizon;
   row.culled = p.model.separation.cull_distant_pairs;
+  row.best_of_iterations = s.final_selection == FinalSelection::BestOfIterations;
+  row.earlier_picks = row_earlier;
+  row.iterations_mean = row_runs > 0 ? row_iterations / row_runs : 0.0;
   row.pairs_checked = pairs_checked(p);
   if (!objectives.empty()) {
     const double count = static_cast<double>(objectives.size());
@@ -145,20 +156,21 @@ Row measure(RolloutBackend& backend, const std::string& name, const SmcProblem& 
 
 void print(const std::vector<Row>& rows, std::ostream& out) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-6s %4s %8s %5s %6s %8s %12s %6s %12s %12s %14s %9s %11s %9s %8s %8s\n", "backend",
+  std::snprintf(line, sizeof line, "%-6s %4s %8s %5s %6s %8s %12s %6s %12s %12s %14s %9s %11s %9s %8s %8s %9s %7s\n", "backend",
                 "N", "L", "J", "block", "launched", "ms/update", "iters", "rollouts", "rollouts/s", "acft-steps/s",
-                "GPU/CPU", "pairs", "objective", "sd", "feasible");
+                "GPU/CPU", "pairs", "objective", "sd", "feasible", "selection", "J run");
   out << line;
   for (const Row& r : rows) {
     const std::string pairs = std::to_string(r.pairs_checked) + "/" + std::to_string(r.aircraft * (r.aircraft - 1) / 2) +
                               (r.culled ? "" : "*");
-    std::snprintf(line, sizeof line, "%-6s %4d %8d %5d %6s %8s %12.1f %6d %12.4g %12.4g %14.4g %9s %11s %9.4f %8.4f %8.3f\n",
+    std::snprintf(line, sizeof line, "%-6s %4d %8d %5d %6s %8s %12.1f %6d %12.4g %12.4g %14.4g %9s %11s %9.4f %8.4f %8.3f %9s %7.1f\n",
                   r.backend.c_str(), r.aircraft, r.particles, r.iterations_asked,
                   r.block_asked > 0 ? std::to_string(r.block_asked).c_str() : "-",
                   r.block_launched > 0 ? std::to_string(r.block_launched).c_str() : "-", r.median_ms, r.iterations_done,
                   static_cast<double>(r.rollouts), r.rollouts_per_s, r.aircraft_steps_per_s,
                   r.ratio > 0 ? (std::to_string(static_cast<long long>(r.ratio + 0.5)) + "x").c_str() : "-",
-                  pairs.c_str(), r.objective_mean, r.objective_sd, r.feasible_mean);
+                  pairs.c_str(), r.objective_mean, r.objective_sd, r.feasible_mean,
+                  r.best_of_iterations ? ("B " + std::to_string(r.earlier_picks)).c_str() : "L", r.iterations_mean);
     out << line;
     if (!r.failure.empty()) out << "       FAILED: " << r.failure << "\n";
   }
@@ -182,6 +194,9 @@ nlohmann::json row_json(const Row& r) {
           {"objective_mean", r.objective_mean},
           {"objective_sd", r.objective_sd},
           {"feasible_mean", r.feasible_mean},
+          {"final_selection", r.best_of_iterations ? "best_of_iterations" : "last_iteration"},
+          {"earlier_picks", r.earlier_picks},
+          {"iterations_mean", r.iterations_mean},
           {"failure", r.failure}};
 }
 
@@ -212,6 +227,8 @@ int main(int argc, char** argv) {
   std::vector<int> iterations;  // J_max values (empty: the profile's)
   std::string cull = "profile";
   int quality_samples = 256;
+  std::string selection = "profile";
+  int stall = -1, min_samples = -1;
   app.add_option("--scenario", scenario,
                  "bench scenario (first N aircraft; default: config/scenarios/bench.yaml in the working folder or a "
                  "folder above the executable)");
@@ -240,6 +257,12 @@ int main(int argc, char** argv) {
   app.add_option("--quality-samples", quality_samples,
                  "winds each chosen plan is scored in afterwards (core/plan_quality.hpp; 0: none)")
       ->check(CLI::Range(0, 100000));
+  app.add_option("--final-selection", selection,
+                 "profile (its smc.final_selection), last_iteration (the report's) or best_of_iterations (the "
+                 "'selection' column: L, or B and the updates whose plan came from an earlier iteration)")
+      ->check(CLI::IsMember({"profile", "last_iteration", "best_of_iterations"}));
+  app.add_option("--stall", stall, "smc.stop_after_stalled_iterations for best_of_iterations (-1: the profile's)");
+  app.add_option("--min-samples", min_samples, "smc.incumbent_min_samples (-1: the profile's)");
   CLI11_PARSE(app, argc, argv);
   try {
     if (scenario.empty()) scenario = config::find_default_file("config/scenarios/bench.yaml", "--scenario");
@@ -290,6 +313,12 @@ int main(int argc, char** argv) {
           s.particles = l;
           s.iterations = j_max;
           s.warm_start = false;
+          if (selection != "profile") {
+            s.final_selection =
+                selection == "best_of_iterations" ? FinalSelection::BestOfIterations : FinalSelection::LastIteration;
+          }
+          if (stall >= 0) s.stop_after_stalled_iterations = stall;
+          if (min_samples >= 0) s.incumbent_min_samples = min_samples;
           double cpu_rate = 0;
           if (!no_cpu && l <= cpu_max_particles && n <= cpu_max_aircraft) {
             SmcSettings sc_cpu = s;

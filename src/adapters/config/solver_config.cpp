@@ -189,6 +189,18 @@ SolverConfig read_solver_config(ConfigNode& node) {
   c.smc.warm_start_fraction = smc.number("warm_start_fraction", c.smc.warm_start_fraction, 0, 1);
   c.smc.hold_initial_controls = smc.boolean("hold_initial_controls", c.smc.hold_initial_controls);
   c.smc.infeasible_survival_gain = smc.number("infeasible_survival_gain", c.smc.infeasible_survival_gain, 0, 20);
+  c.smc.final_selection =
+      smc.text("final_selection",
+               c.smc.final_selection == FinalSelection::BestOfIterations ? "best_of_iterations" : "last_iteration",
+               {"last_iteration", "best_of_iterations"}) == "best_of_iterations"
+          ? FinalSelection::BestOfIterations
+          : FinalSelection::LastIteration;
+  c.smc.incumbent_min_samples =
+      static_cast<int>(smc.integer("incumbent_min_samples", c.smc.incumbent_min_samples, 1, 65535));
+  c.smc.final_selection_samples =
+      static_cast<int>(smc.integer("final_selection_samples", c.smc.final_selection_samples, 1, 65535));
+  c.smc.stop_after_stalled_iterations = static_cast<int>(
+      smc.integer("stop_after_stalled_iterations", c.smc.stop_after_stalled_iterations, 0, 10000));
   ConfigNode sch = smc.child("schedule");
   c.smc.schedule.base = sch.number("base", c.smc.schedule.base, 1, 1000);
   c.smc.schedule.scale = sch.number("scale", c.smc.schedule.scale, 0, 1000);
