@@ -99,6 +99,25 @@ TEST_F(ConfigTest, TheLandingSequenceNeedsPathStretchingAndNamesItsKeys) {
   EXPECT_TRUE(with.sequencing.enabled);
 }
 
+TEST_F(ConfigTest, TheFinalSelectionAndPairCullingKeysLoadAndNameTheirChoices) {
+  const SolverConfig report = load_solver_config(std::string(TMA_SOURCE_DIR) + "/config/solver/report.yaml");
+  EXPECT_EQ(report.smc.final_selection, FinalSelection::LastIteration);
+  EXPECT_TRUE(report.model.separation.cull_distant_pairs);
+  const SolverConfig best = load_solver_config(write(
+      "best.yaml",
+      "smc: {final_selection: best_of_iterations, incumbent_min_samples: 20, stop_after_stalled_iterations: 7}\n"
+      "model: {separation: {cull_distant_pairs: false}}\n"));
+  EXPECT_EQ(best.smc.final_selection, FinalSelection::BestOfIterations);
+  EXPECT_EQ(best.smc.incumbent_min_samples, 20);
+  EXPECT_EQ(best.smc.stop_after_stalled_iterations, 7);
+  EXPECT_FALSE(best.model.separation.cull_distant_pairs);
+  std::string msg = error_of([&] { load_solver_config(write("bad.yaml", "smc: {final_selection: mean}\n")); });
+  EXPECT_NE(msg.find("smc.final_selection"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("best_of_iterations"), std::string::npos) << msg;
+  msg = error_of([&] { load_solver_config(write("bad2.yaml", "smc: {final_selection_samples: 0}\n")); });
+  EXPECT_NE(msg.find("smc.final_selection_samples"), std::string::npos) << msg;
+}
+
 TEST_F(ConfigTest, WrongTypesAndBadChoicesAreErrors) {
   EXPECT_NE(error_of([&] { load_solver_config(write("a.yaml", "smc: {particles: many}\n")); }).find("not an integer"),
             std::string::npos);
