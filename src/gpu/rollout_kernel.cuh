@@ -34,15 +34,14 @@ constexpr unsigned kFullWarp = 0xffffffffu;
 
 /// Largest block: any particle's warps fit in one (TMA_ROLLOUT_REGISTERS allows it).
 constexpr int kMaxRolloutThreads = 1024;
-/// Registers a rollout thread may use. 48 let 4 blocks of 320 threads (N = 10) share a
-/// multiprocessor instead of 3 at 64, and was 1.8 % faster on an H100 before the flyable
-/// formulation's terms (321.7 against 327.5 ms per update); with them, 64 is faster: 364.0
-/// against 371.5 ms (report_flyable) and 324.9 against 332.7 (report), one run on one
-/// H100, 2026-12-23, while 56 was slower than both; 64 x 1024 threads fit one
-/// multiprocessor's 64 K registers. -DTMA_ROLLOUT_REGISTERS=... in the CUDA flags times
-/// other counts.
+/// Registers a rollout thread may use. 48 lets 4 blocks of 320 threads (N = 10) share a
+/// multiprocessor instead of 3 at 64, and 2 blocks of 640 (N = 20 to 64) instead of 1.
+/// One H100 run at 3052cb1 had 64 faster with the flyable formulation (364.0 against 371.5
+/// ms per update); on an H200 with this kernel 64 was 1.10x slower on the report's
+/// formulation at N = 10 and 1.5x slower at N = 20 (README, "The GPU backend"), so it stays
+/// at 48. -DTMA_ROLLOUT_REGISTERS=... in the CUDA flags builds another count, to time it.
 #ifndef TMA_ROLLOUT_REGISTERS
-#define TMA_ROLLOUT_REGISTERS 64
+#define TMA_ROLLOUT_REGISTERS 48
 #endif
 
 /// How one particle's aircraft map onto warps.
