@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "adapters/config/scenario_config.hpp"
+#include "adapters/config/scenario_problem.hpp"
 #include "adapters/config/solver_config.hpp"
 #include "core/cpu_backend.hpp"
 #include "core/final_selection.hpp"
@@ -17,7 +18,8 @@
 namespace tma {
 namespace {
 
-/// The first ten aircraft of tma-bench's scenario with the report's model.
+/// The first ten aircraft of tma-bench's scenario with the report's model (as tma-bench
+/// builds them: config::scenario_problem).
 struct BenchProblem {
   SmcProblem problem;
   SmcSettings smc;
@@ -30,23 +32,7 @@ BenchProblem bench_problem() {
       std::string(TMA_SOURCE_DIR) + "/config/scenarios/bench.yaml", sv.model, [](const std::string&) { return 0; },
       [&](int) -> const PerformanceParams& { return a320; });
   BenchProblem b;
-  SmcProblem& p = b.problem;
-  p.model = sv.model;
-  p.model.tma_radius_m = sc.airport.tma_radius_m;
-  p.perf = {a320};
-  p.arrival_runway = sc.airport.runway(sc.airport.arrival_runway).frame();
-  p.wind = WindField(sc.wind, p.model);
-  for (int i = 0; i < 10; ++i) {
-    const ScenarioAircraft& a = sc.scenario.aircraft.at(static_cast<std::size_t>(i));
-    AircraftTask t;
-    t.initial = a.initial;
-    t.role = a.role;
-    t.desired_bearing_rad = a.desired_bearing_rad;
-    t.target_alt_m = a.target_alt_m;
-    t.target_tas_mps = a.target_tas_mps;
-    p.tasks.push_back(t);
-  }
-  prepare_tasks(p);
+  b.problem = config::scenario_problem(sc, sv.model, 10);
   b.smc = sv.smc;
   b.smc.warm_start = false;
   // Fewer particles and a schedule that reaches the report's 745 samples at J = 50: the

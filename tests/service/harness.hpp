@@ -114,6 +114,16 @@ class Display {
 
 /// A simple state source: aircraft flying straight and level, one sample each per
 /// `period`, from its own thread, until destroyed. `tweak` may corrupt a sample (by index).
+/// Sample `m` (its state at cycle 0) at cycle k of a source that writes every 10 s of
+/// simulated time: flown straight on at its airspeed and heading.
+inline dds::StateMessage straight_at_cycle(dds::StateMessage m, int k) {
+  const double dt = 10.0 * k;
+  m.time_s += dt;
+  m.state.x_m += static_cast<real>(std::cos(m.state.chi_rad) * m.state.tas_mps * dt);
+  m.state.y_m += static_cast<real>(std::sin(m.state.chi_rad) * m.state.tas_mps * dt);
+  return m;
+}
+
 class StraightSource {
  public:
   using Tweak = std::function<void(int cycle, dds::StateMessage& m)>;
@@ -122,11 +132,8 @@ class StraightSource {
       : thread_([this, &display, aircraft, period, tweak] {
           const auto start = std::chrono::steady_clock::now();
           for (int k = 0; !stop_; ++k) {
-            for (dds::StateMessage m : aircraft) {
-              const double dt = 10.0 * k;
-              m.time_s += dt;
-              m.state.x_m += static_cast<real>(std::cos(m.state.chi_rad) * m.state.tas_mps * dt);
-              m.state.y_m += static_cast<real>(std::sin(m.state.chi_rad) * m.state.tas_mps * dt);
+            for (const dds::StateMessage& first : aircraft) {
+              dds::StateMessage m = straight_at_cycle(first, k);
               if (tweak) tweak(k, m);
               display.states().write(m);
             }

@@ -125,13 +125,7 @@ class Participant {
     source_ = std::thread([this, aircraft] {
       const auto start = Clock::now();
       for (int k = 0; !stop_; ++k) {
-        for (dds::StateMessage m : aircraft) {
-          const double dt = 10.0 * k;
-          m.time_s += dt;
-          m.state.x_m += static_cast<real>(std::cos(m.state.chi_rad) * m.state.tas_mps * dt);
-          m.state.y_m += static_cast<real>(std::sin(m.state.chi_rad) * m.state.tas_mps * dt);
-          states_->write(m);
-        }
+        for (const dds::StateMessage& first : aircraft) states_->write(straight_at_cycle(first, k));
         std::this_thread::sleep_until(start + kInterval * (k + 1));
       }
     });

@@ -1,4 +1,5 @@
-# The command-line options of a recorded data set, shared by tma-tracks and tma-replay.
+# The command-line options of a recorded data set, shared by tma-tracks and tma-replay; the
+# solver overrides (solver_cli) and a states source's DDS options (dds_cli.hpp, header only).
 find_package(CLI11 REQUIRED)
 add_library(tma_dataset_cli STATIC dataset_cli.cpp solver_cli.cpp)
 target_include_directories(tma_dataset_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -17,6 +17,7 @@
 
 #include "adapters/config/default_file.hpp"
 #include "adapters/config/scenario_config.hpp"
+#include "adapters/config/scenario_problem.hpp"
 #include "adapters/config/solver_config.hpp"
 #include "core/cpu_backend.hpp"
 #include "core/performance.hpp"
@@ -53,27 +54,6 @@ struct Row {
   int earlier_picks = 0;            ///< timed updates whose plan came from an earlier iteration
   double iterations_mean = 0;       ///< iterations run, mean over the timed updates (a stall stops early)
 };
-
-SmcProblem make_problem(const config::ScenarioConfig& sc, const ModelSettings& model, int n) {
-  SmcProblem p;
-  p.model = model;
-  p.model.tma_radius_m = sc.airport.tma_radius_m;
-  p.perf = {a320_performance()};
-  p.arrival_runway = sc.airport.runway(sc.airport.arrival_runway).frame();
-  p.wind = WindField(sc.wind, p.model);
-  for (int i = 0; i < n; ++i) {
-    const ScenarioAircraft& a = sc.scenario.aircraft.at(static_cast<std::size_t>(i));
-    AircraftTask t;
-    t.initial = a.initial;
-    t.role = a.role;
-    t.desired_bearing_rad = a.desired_bearing_rad;
-    t.target_alt_m = a.target_alt_m;
-    t.target_tas_mps = a.target_tas_mps;
-    p.tasks.push_back(t);
-  }
-  prepare_tasks(p);
-  return p;
-}
 
 /// Threads per block the backend's rollout kernel launched with (0: not a GPU backend).
 int launched_block_threads(const RolloutBackend& backend) {
@@ -306,7 +286,7 @@ int main(int argc, char** argv) {
     for (bool culled : cull_settings) {
       ModelSettings model = sv.model;
       model.separation.cull_distant_pairs = culled;
-      const SmcProblem p = make_problem(sc, model, n);
+      const SmcProblem p = config::scenario_problem(sc, model, n);
       for (int l : particles) {
         for (int j_max : iterations) {
           SmcSettings s = sv.smc;
@@ -339,7 +319,7 @@ int main(int argc, char** argv) {
   std::vector<Row> sweep;
 #if defined(TMA_HAVE_CUDA)
   if (gpu && static_cast<int>(sc.scenario.aircraft.size()) >= 10) {
-    const SmcProblem p = make_problem(sc, sv.model, 10);
+    const SmcProblem p = config::scenario_problem(sc, sv.model, 10);
     for (int b : blocks) {
       gpu::CudaBackend g(gpu::CudaBackendSettings{device, b, generator});
       SmcSettings s = sv.smc;

@@ -15,6 +15,7 @@
 #include "core/trajectory_digest.hpp"
 #include "plant_run.hpp"
 #include "service/signal_watch.hpp"
+#include "dds_cli.hpp"
 
 int main(int argc, char** argv) {
   using namespace tma;
@@ -34,19 +35,7 @@ int main(int argc, char** argv) {
   app.add_option("--openap", openap_dir, "OpenAP data folder for types other than the built-in A320");
   app.add_option("--plant-seed", plant_seed, "plant wind seed (overrides the scenario)");
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
-  app.add_option("--qos", o.qos_file,
-                 "QoS profile XML (default: config/service/qos.xml in the working folder or a folder above the "
-                 "executable)")
-      ->check(CLI::ExistingFile);
-  app.add_option("--network", o.network,
-                 "loopback: DDS on 127.0.0.1 only (the Quick start's); host: the host's interfaces, unicast and "
-                 "multicast discovery (match the service's dds.network)")
-      ->check(CLI::IsMember({"loopback", "host"}))
-      ->capture_default_str();
-  app.add_option("--security", o.security_dir,
-                 "DDS-Security on, with the source role of this folder (made by scripts/dds-security.sh; the "
-                 "service's dds.security must be on too)")
-      ->check(CLI::ExistingDirectory);
+  tools::add_dds_source_options(app, o.qos_file, o.network, o.security_dir);
   app.add_option("--rate", o.rate, "clock rate K (real time): K times faster than real time")
       ->check(CLI::Range(0.01, 1000.0))->capture_default_str();
   app.add_flag("--lockstep", o.lockstep, "wait for each update's advisories (reproduces tma-sim exactly)");

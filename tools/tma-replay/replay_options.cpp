@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "adapters/config/default_file.hpp"
+#include "dds_cli.hpp"
 
 namespace tma::tools {
 
@@ -26,19 +27,7 @@ std::optional<ReplayOptions> parse_replay_options(int argc, char** argv, int& ex
   app.add_option("--rate", o.rate, "clock rate K: K times faster than real time (the service's --rate)")
       ->check(CLI::Range(0.01, 10000.0))->capture_default_str();
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
-  app.add_option("--qos", o.qos_file,
-                 "QoS profile XML (default: config/service/qos.xml in the working folder or a folder above the "
-                 "executable)")
-      ->check(CLI::ExistingFile);
-  app.add_option("--network", o.network,
-                 "loopback: DDS on 127.0.0.1 only (the Quick start's); host: the host's interfaces, unicast and "
-                 "multicast discovery (match the service's dds.network)")
-      ->check(CLI::IsMember({"loopback", "host"}))
-      ->capture_default_str();
-  app.add_option("--security", o.security_dir,
-                 "DDS-Security on, with the source role of this folder (made by scripts/dds-security.sh; the "
-                 "service's dds.security must be on too)")
-      ->check(CLI::ExistingDirectory);
+  tools::add_dds_source_options(app, o.qos_file, o.network, o.security_dir);
   app.add_option("--states-topic", o.states_topic)->capture_default_str();
   app.add_option("--openap", o.openap_dir, "OpenAP data folder for the mass estimates of types other than the A320")
       ->check(CLI::ExistingDirectory);

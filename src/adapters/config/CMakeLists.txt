@@ -4,6 +4,7 @@ add_library(tma_adapters_config STATIC
   config_node.cpp
   default_file.cpp
   scenario_config.cpp
+  scenario_problem.cpp
   solver_config.cpp
   wind_config.cpp
 )
